@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -600,6 +601,48 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
 }
 
 
+void Foam::wetDEM::demCloud::tagTracerLayers()
+{
+    const label n = setup_.tracerLayers;
+    dem::Particles& p = system_.particles();
+    if (n <= 0 || p.size() == 0)
+    {
+        return;
+    }
+    // layer k at
+    // zmin + k (zmax - zmin)/(n + 1), one mean diameter thick
+    // bed bottom and top: the 1st and 99th percentiles of the centres'
+    // heights (single particles in the hole or on top do not count)
+    std::vector<scalar> z(p.size());
+    scalar dMean = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        z[i] = p.x[i].z();
+        dMean += 2*p.radius[i];
+    }
+    dMean /= p.size();
+    std::sort(z.begin(), z.end());
+    const scalar zmin = z[std::size_t(0.01*(z.size() - 1))];
+    const scalar zmax = z[std::size_t(0.99*(z.size() - 1))];
+    labelList count(n, 0);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        for (label k = 1; k <= n; ++k)
+        {
+            const scalar zk = zmin + k*(zmax - zmin)/(n + 1);
+            if (mag(p.x[i].z() - zk) < 0.5*dMean)
+            {
+                p.tag[i] = k;
+                ++count[k - 1];
+            }
+        }
+    }
+    Info<< "DEM: tracer layers (tags 1.." << n << ", " << dMean
+        << " m thick, bed from z = " << zmin << " to " << zmax << " m): "
+        << count << " particles" << endl;
+}
+
+
 void Foam::wetDEM::demCloud::evolve()
 {
     const scalar t = mesh_.time().value();
@@ -619,6 +662,10 @@ void Foam::wetDEM::demCloud::evolve()
         guarded(dict_, "time step", [&]{ system_.step(k); }, false);
         n -= k;
         system_.setWallActive(g.wall, false);
+        if (std::none_of(gates_.begin(), gates_.end(), [](const gateState& o){ return o.open; }))
+        {
+            tagTracerLayers();
+        }
         g.open = true;
         Info<< "DEM: gate " << system_.walls().name(g.wall).c_str()
             << " opened at t = " << system_.time() << endl;
@@ -638,6 +685,29 @@ Foam::scalar Foam::wetDEM::demCloud::writeIntervalSteps() const
 {
     const Time& rt = mesh_.time();
     return rt.controlDict().get<scalar>("writeInterval")/rt.deltaTValue();
+}
+
+
+void Foam::wetDEM::demCloud::writeDischarged() const
+{
+    // every particle that left through an outlet, rewritten whole at each
+    // write time (so a restart needs no trimming), atomically
+    const fileName path
+    (
+        mesh_.time().globalPath()/"postProcessing"/"dem"/"0"/"discharged.dat"
+    );
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream os(tmp);
+        os.precision(12);
+        os  << "# time [s] | id | diameter [m] | mass [kg] | liquid [m3] | outlet\n";
+        for (const dem::OutletRecord& r : system_.outletLog())
+        {
+            os  << r.time << ' ' << r.id << ' ' << r.diameter << ' ' << r.mass
+                << ' ' << r.liquid << ' ' << r.outlet << '\n';
+        }
+    }
+    std::rename(tmp.c_str(), path.c_str());
 }
 
 
@@ -663,6 +733,7 @@ void Foam::wetDEM::demCloud::write()
             pvd_.append({system_.time(), "particles/" + name});
             writePVD();
         }
+        writeDischarged();
         mkDir(rt.timePath()/"dem");
         system_.writeCheckpoint(rt.timePath()/"dem"/"state.bin");
         *stats_

@@ -67,6 +67,8 @@ class demCloud
     label inserted() const;
     scalar writeIntervalSteps() const;
     void restartIfPossible();
+    void tagTracerLayers();
+    void writeDischarged() const;
     void writePVD() const;
     void readPVD(scalar tmax);
 

@@ -521,13 +521,17 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
     if (dict.found("output"))
     {
         const dictionary& o = dict.subDict("output");
-        checkKeywords(o, {"massFlowWindow", "particleWriteEvery", "stallWindow"});
+        checkKeywords
+        (
+            o, {"massFlowWindow", "particleWriteEvery", "stallWindow", "tracerLayers"}
+        );
         const scalar w = 0.1, one = 1;
         s.massFlowWindow = getInRange(o, "massFlowWindow", SMALL, GREAT, &w);
         s.particleWriteEvery =
             label(getInRange(o, "particleWriteEvery", 1, 1e9, &one));
         const scalar zero = 0;
         s.stallWindow = getInRange(o, "stallWindow", 0, GREAT, &zero);
+        s.tracerLayers = label(getInRange(o, "tracerLayers", 0, 20, &zero));
     }
 
     readLiquid(dict, s);
@@ -697,4 +701,9 @@ void Foam::wetDEM::reportDemSetup(const demSetup& s, Ostream& os)
     }
     os  << "    outlets       " << s.outletPatches << nl
         << "    massFlowWindow " << s.massFlowWindow << " s" << nl;
+    if (s.tracerLayers > 0)
+    {
+        os  << "    tracerLayers  " << s.tracerLayers
+            << " (tagged 1.." << s.tracerLayers << " when the first gate opens)" << nl;
+    }
 }

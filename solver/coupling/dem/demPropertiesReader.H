@@ -104,6 +104,10 @@ struct demSetup
     //- Stop and report when no particle leaves for this long [s] while the
     //  gates are open and particles remain (0: never)
     scalar stallWindow = 0;
+    //- Tracer layers (the paper's Fig. 3): when the first gate opens, the
+    //  particles in n horizontal bands one mean diameter thick, at equal
+    //  spacing through the bed's height, get the tags 1..n (0: none)
+    label tracerLayers = 0;
 };
 
 //- Valid-keyword check: stop naming the unknown keyword and the valid ones
