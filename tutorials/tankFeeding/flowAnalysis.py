@@ -1,5 +1,5 @@
 """Analyses of a tankFeeding run (the paper's Section 3, Figs. 3-4, 7), used
-by ./validate and ../../tutorials/tankFeeding/Allstudy:
+by ./validate (and so by Allstudy's runs):
 
   dynamic arches   short stalls of the outflow in the steady stage, from the
                    individual leaving times (postProcessing/dem/0/discharged.dat):
