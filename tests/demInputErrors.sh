@@ -40,6 +40,10 @@ check unknownKeyword    "echo 'skinn 1e-3;' >> $P" 'demProperties' 'skinn' 'Vali
 check unknownRegion     "sed -i 's/type cylinder;/type sphere;/' $P" 'demProperties' 'sphere' 'box cylinder cone'
 check undefinedMaterial "sed -i 's/material    steel;/material    iron;/' $P" 'demProperties' 'iron' 'Defined are'
 check wallWithoutMaterial "sed -i 's/\".\\*Wall|lid\"/\"lid\"/' $P" 'demProperties' 'holeWall|coneWall|cylinderWall' 'has no material'
+STL="sed -i '/^    patches\$/i\\    stl { extra { file \"constant/triSurface/extra.stl\"; material tank; } }' $P"
+check stlMissing "$STL" 'demProperties' 'walls/stl/extra/file' 'does not exist'
+check stlBadFormat "$STL && mkdir -p constant/triSurface && printf 'solid x\\n facet normal 0 0 1\\n  outer loop\\n   vertex 0 0\\n' > constant/triSurface/extra.stl" \
+    'demProperties' 'walls/stl/extra/file' 'not a valid STL' 'line 4'
 
 WET="sed -i 's/adhesion    none;             \/\/ dry/adhesion    liquidBridge;/' $P && printf 'liquid { waterContent %s; basis volume; surfaceTension 0.06; viscosity 0.002; }\\n'"
 check waterContentAbovePendular "$WET 0.5 >> $P" 'demProperties' 'waterContent = 0.5' 'pendular'

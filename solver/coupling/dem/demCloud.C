@@ -5,6 +5,7 @@
 #include "boundBox.H"
 #include "dem/errors.hpp"
 #include "dem/walls/wall_vtp.hpp"
+#include "dem/walls/mesh_wall.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -141,6 +142,51 @@ void Foam::wetDEM::demCloud::addAnalyticWalls()
         else w.addConeFrustum(a.point, a.axis, a.r0, a.r1, a.length, a.inner, m, a.name);
         Info<< "    analytic wall " << a.name << ": " << a.type << ", material "
             << a.material << nl;
+    }
+}
+
+
+void Foam::wetDEM::demCloud::addStlWalls()
+{
+    for (const demStlWall& sw : setup_.stlWalls)
+    {
+        fileName path(sw.file);
+        path.expand();
+        if (!path.isAbsolute())
+        {
+            path = mesh_.time().path()/path;
+        }
+        const word where("walls/stl/" + sw.name + "/file");
+        if (!isFile(path))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Keyword " << where << " in " << dict_.objectPath()
+                << ": the STL file " << sw.file << " (" << path << ") does not"
+                << " exist. Give a path relative to the case directory, e.g."
+                << " \"constant/triSurface/" << sw.name << ".stl\""
+                << exit(FatalIOError);
+        }
+        int w = -1;
+        try
+        {
+            w = system_.walls().addSTL
+            (
+                path, system_.materials().find(sw.material), sw.scale, sw.name
+            );
+        }
+        catch (const std::exception& e)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Keyword " << where << " in " << dict_.objectPath()
+                << ": the file is not a valid STL (ASCII or binary): " << e.what()
+                << exit(FatalIOError);
+        }
+        const dem::MeshWall* mw = system_.walls().mesh(w);
+        Info<< "    stl wall " << sw.name << ": " << path << ", "
+            << label(mw->triangleCount()) << " triangles ("
+            << label(mw->weldedVertices()) << " vertices welded, "
+            << label(mw->droppedTriangles()) << " degenerate dropped), material "
+            << sw.material << nl;
     }
 }
 
@@ -514,6 +560,7 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
 
     addMeshWalls();
     addAnalyticWalls();
+    addStlWalls();
     addGates();
     addOutlets();
     checkPairs();

@@ -6,7 +6,8 @@ Class
 
 Description
     The particle scene of a case: owns libDEM's System, built from
-    constant/demProperties, with the mesh's wall patches as triangle walls,
+    constant/demProperties, with the mesh's wall patches as triangle walls
+    (and STL files as triangle walls),
     outlet patches that remove particles, gates that open at a given time.
 
     Each fluid time step it sub-cycles the DEM up to the fluid time; at each
@@ -58,6 +59,7 @@ class demCloud
 
     void addMeshWalls();
     void addAnalyticWalls();
+    void addStlWalls();
     void addOutlets();
     void addGates();
     void checkPairs() const;

@@ -364,7 +364,30 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
     if (dict.found("walls"))
     {
         const dictionary& w = dict.subDict("walls");
-        checkKeywords(w, {"patches", "analytic"});
+        checkKeywords(w, {"patches", "analytic", "stl"});
+        if (w.found("stl"))
+        {
+            for (const entry& e : w.subDict("stl"))
+            {
+                if (!e.isDict())
+                {
+                    FatalIOErrorInFunction(w)
+                        << "Entry " << e.keyword() << " in " << w.name()
+                        << "/stl must be a dictionary { file; material; }"
+                        << exit(FatalIOError);
+                }
+                const dictionary& sd = e.dict();
+                checkKeywords(sd, {"file", "material", "scale"});
+                demStlWall sw;
+                sw.name = e.keyword();
+                sw.file = sd.get<fileName>("file");
+                sw.material = sd.get<word>("material");
+                materialIndex(sd, sw.material);
+                const scalar one = 1;
+                sw.scale = getInRange(sd, "scale", SMALL, GREAT, &one);
+                s.stlWalls.append(sw);
+            }
+        }
         if (w.found("analytic"))
         {
             for (const entry& e : w.subDict("analytic"))
@@ -417,7 +440,7 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
                 s.analyticWalls.append(aw);
             }
         }
-        const dictionary& p = w.subDict("patches");
+        const dictionary& p = w.subOrEmptyDict("patches");
         for (const entry& e : p)
         {
             const dictionary& pd = e.dict();
@@ -445,7 +468,7 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
                 d,
                 {
                     "material", "diameter", "count", "region", "mode", "rate",
-                    "start", "velocity", "tag", "seed"
+                    "start", "velocity", "tag", "seed", "maxAttempts"
                 }
             );
             demInjection in;
@@ -471,6 +494,9 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
             sp.velocity = toVec3(d.getOrDefault<vector>("velocity", Zero));
             sp.tag = d.getOrDefault<label>("tag", 0);
             sp.seed = d.getOrDefault<label>("seed", 12345);
+            // random trial positions per particle before the region counts as full
+            const scalar attempts = sp.maxAttempts;
+            sp.maxAttempts = int(getInRange(d, "maxAttempts", 1, 1e7, &attempts));
 
             // more particles than fit: random close packing is 0.64 of the
             // region's volume; a random insertion reaches about 0.3-0.55
@@ -698,6 +724,11 @@ void Foam::wetDEM::reportDemSetup(const demSetup& s, Ostream& os)
     {
         os  << "    gate          " << g.name << ": disc radius " << g.radius
             << ", opens at " << g.openAt << " s" << nl;
+    }
+    for (const demStlWall& w : s.stlWalls)
+    {
+        os  << "    stl wall      " << w.name << ": " << w.file << " x " << w.scale
+            << ", material " << w.material << nl;
     }
     os  << "    outlets       " << s.outletPatches << nl
         << "    massFlowWindow " << s.massFlowWindow << " s" << nl;

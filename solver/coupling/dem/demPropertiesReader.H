@@ -22,11 +22,15 @@ Description
     {                                                              // and analytic walls
         patches  { ".*" { material wall; } }
         analytic { bottom { type plane; point (0 0 0); normal (0 0 1); material wall; } }
+        stl      { hopper { file "constant/triSurface/hopper.stl"; material wall; scale 1; } }
     }   // analytic types: plane (point normal), disc (centre normal radius [rInner]),
-        // cylinder/cone (base axis radius|r0 r1 length inner)
+        // cylinder/cone (base axis radius|r0 r1 length inner); stl: a triangle
+        // wall from an STL file (ASCII or binary, path relative to the case,
+        // coordinates x scale [m]); patches is optional
     outlets         (outlet);                                      // patches that remove particles
     injections      { bed { material steel; diameter { distribution constant; d 2e-3; }
-                            count 5000; region { type cylinder; ... } mode pack; } }
+                            count 5000; region { type cylinder; ... } mode pack;
+                            maxAttempts 200; } }   // trial positions per particle
     gates           { hole { type disc; centre (0 0 0); normal (0 0 1); radius 0.01;
                              material wall; openAt 0.5; } }
     output          { massFlowWindow 0.1; particleWriteEvery 1; }
@@ -77,6 +81,16 @@ struct demAnalyticWall
     bool inner = true;
 };
 
+//- A triangle wall read from an STL file (walls/stl)
+struct demStlWall
+{
+    word name;
+    //- As given (relative to the case directory unless absolute)
+    fileName file;
+    word material;
+    scalar scale = 1;
+};
+
 //- An injection, with the region's bounds for the checks against the mesh
 struct demInjection
 {
@@ -96,6 +110,7 @@ struct demSetup
     //- patch-name regex -> material name
     List<Tuple2<wordRe, word>> wallPatchMaterials;
     List<demAnalyticWall> analyticWalls;
+    List<demStlWall> stlWalls;
     //- Which material pairs were given (nMat x nMat, symmetric)
     List<bool> pairGiven;
     scalar massFlowWindow = 0.1;
