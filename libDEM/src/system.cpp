@@ -1,6 +1,7 @@
 #include "dem/system.hpp"
 
 #include "state.hpp"
+#include "dem/bridge/viscous.hpp"
 
 #include <omp.h>
 
@@ -103,8 +104,46 @@ void checkTimeStep(System::State& s, bool announce) {
         s.tsInfo = TimeStepInfo{s.dt, 0, 0, 0};
         return;
     }
-    if (s.cfg.dt <= 0.0 && s.dt <= 0.0) s.dt = s.cfg.timeStepFraction * tR;
-    else if (s.cfg.dt > 0.0) s.dt = s.cfg.dt;
+    // Viscous (lubrication) time of the liquid bridges, m*/c_n at the roughness gap h_min
+    // (c_n = 6 pi eta R*^2 / h_min, the paper's eq. 5; smallest particle, against a wall
+    // when wall bridges can form: R* = R, m* = m, else R* = R/2, m* = m/2). The explicit
+    // viscous force makes v_rel <- v_rel (1 - dt/tV) per step: it overshoots for dt > tV and
+    // grows without bound for dt > 2 tV (a very viscous liquid or a tiny h_min).
+    double tV = 0.0;
+    const WetConfig& wc = s.cfg.wet;
+    if (s.cfg.model.adhesion == "liquidBridge" && wc.viscosity > 0.0 && wc.minGap > 0.0 &&
+        (wc.viscousNormal || wc.viscousTangential)) {
+        const bool wall = wc.wallBridges && s.walls.size() > 0;
+        const double m = s.materials[mmin].density * 4.0 / 3.0 * pi * rmin * rmin * rmin;
+        const double Rs = wall ? rmin : 0.5 * rmin, ms = wall ? m : 0.5 * m;
+        const double cn = wc.viscousNormal ? bridge::viscous_normal_coefficient(Rs, 0.0, wc.viscosity, wc.minGap) : 0.0;
+        const double ct = wc.viscousTangential ? bridge::viscous_tangential_coefficient(Rs, 0.0, wc.viscosity, wc.minGap) : 0.0;
+        if (std::max(cn, ct) > 0.0) tV = ms / std::max(cn, ct);
+    }
+    if (s.cfg.dt <= 0.0 && s.dt <= 0.0) {
+        s.dt = s.cfg.timeStepFraction * tR;
+        if (tV > 0.0 && s.dt > 0.5 * tV) {
+            s.dt = 0.5 * tV;
+            std::ostringstream v;
+            v.precision(4);
+            v << "time step lowered to 0.5 x the viscous time of the liquid bridges " << tV << " s (viscosity "
+              << wc.viscosity << " Pa s, minGap " << wc.minGap << " m, radius " << rmin << " m): "
+              << s.dt / tR << " of the Rayleigh time";
+            s.log(v.str());
+        }
+    } else if (s.cfg.dt > 0.0) {
+        s.dt = s.cfg.dt;
+    }
+    if (tV > 0.0 && s.dt > tV * (1.0 + 1e-12)) {
+        std::ostringstream e;
+        e.precision(4);
+        e << "time step " << s.dt << " s exceeds the viscous time of the liquid bridges m*/c_n = " << tV
+          << " s (viscosity " << wc.viscosity << " Pa s, minGap " << wc.minGap << " m, radius " << rmin
+          << " m, c_n = 6 pi eta R*^2/minGap): the explicit lubrication force would reverse the relative"
+          << " velocity within one step (unstable beyond 2x); lower dt to <= " << 0.5 * tV
+          << " s (or give dt 0 to have it chosen), or raise minGap";
+        throw StabilityError(e.str());
+    }
     const Material& M = s.materials[mmin];
     const PairCoeffs& c = s.pc(mmin, mmin);
     const double mass = M.density * 4.0 / 3.0 * pi * rmin * rmin * rmin;
@@ -167,8 +206,8 @@ void System::setup() {
         for (double r : s.p.radius) rmin = rmin > 0 ? std::min(rmin, r) : r;
         for (const InserterState& ins : s.inserters)
             rmin = rmin > 0 ? std::min(rmin, 0.5 * ins.spec.diameter.smallest()) : 0.5 * ins.spec.diameter.smallest();
+        // an empty scene (no particle, no inserter) runs with skin 0 until addParticle sets it
         s.skin = 0.4 * rmin;
-        if (s.skin <= 0.0) throw InputError("Verlet skin: config skin = 0 and no particle to derive it from");
     }
     s.wallActive.resize(s.walls.size());
     for (int w = 0; w < s.walls.size(); ++w) s.wallActive[w] = s.walls.active(w);
@@ -210,6 +249,10 @@ GlobalId System::addParticle(const Vec3& x, double radius, int material, const V
     s.x0.push_back(x);
     s.needRebuild = true;
     if (s.isSetup && radius < s.minRadiusChecked) checkTimeStep(s, false);
+    if (s.isSetup && s.skin <= 0.0) {  // the first particle of a scene set up empty
+        s.skin = 0.4 * radius;
+        s.needRebuild = true;
+    }
     return s.nextId++;
 }
 

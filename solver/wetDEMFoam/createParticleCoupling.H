@@ -22,4 +22,10 @@ if (particleExchange)
     epsf = fvc::interpolate(eps);
     particleForces->setParticleForces(U, p, eps, K, Us, g.value());
     particleForces->report(Info, runTime.deltaTValue());
+    if (!particleForces->dragInstability().empty())
+    {
+        FatalErrorInFunction
+            << particleForces->dragInstability().c_str() << nl
+            << "Stopped before the first time step." << exit(FatalError);
+    }
 }

@@ -119,6 +119,18 @@ int main(int argc, char *argv[])
                 particleForces->setParticleForces(U, p, eps, K, Us, g.value());
                 Info<< "coupling: momentum balance fluid/particles, relative "
                     << particleForces->momentumImbalance() << endl;
+                const std::string unstable(particleForces->dragInstability());
+                if (!unstable.empty())
+                {
+                    // the fluid and the particles at this time are still
+                    // good (the unstable force is not applied yet): keep them
+                    runTime.writeNow();
+                    demParticles->write();
+                    FatalErrorInFunction
+                        << unstable.c_str() << nl << "The last good state is"
+                        << " written at time " << runTime.timeName()
+                        << exit(FatalError);
+                }
             }
         }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -39,13 +40,16 @@ namespace
 
     // libDEM's own errors become OpenFOAM fatal errors naming the file;
     // before the first step (atStart) every error is an input error
+    // during the run (atStart false) a StabilityError first calls onStop
+    // (writes the failing state for inspection) and names the last good one
     template<class Fn>
     void guarded
     (
         const Foam::dictionary& dict,
         const char* what,
         Fn&& fn,
-        bool atStart = true
+        bool atStart = true,
+        const std::function<std::string()>& onStop = nullptr
     )
     {
         try
@@ -66,10 +70,10 @@ namespace
                     << "In " << dict.name() << " (" << what << "): " << e.what()
                     << Foam::exit(Foam::FatalIOError);
             }
+            const std::string where = onStop ? onStop() : std::string();
             FatalErrorInFunction
                 << "DEM stopped (" << what << "): " << e.what() << Foam::nl
-                << "The last written time holds the last good state."
-                << Foam::exit(Foam::FatalError);
+                << where.c_str() << Foam::exit(Foam::FatalError);
         }
     }
 }
@@ -522,6 +526,8 @@ void Foam::wetDEM::demCloud::restartIfPossible()
     {
         Info<< "    restarting the DEM from " << state << nl;
         guarded(dict_, "restart", [&]{ system_.readCheckpoint(state); });
+        lastWrite_ = mesh_.time().value();
+        lastWriteDir_ = mesh_.time().timePath();
         checkAccounting();
         readPVD(mesh_.time().value() + 0.5*mesh_.time().deltaTValue());
         Info<< "    restarted: t = " << system_.time() << ", " << system_.particleCount()
@@ -690,6 +696,35 @@ void Foam::wetDEM::demCloud::tagTracerLayers()
 }
 
 
+std::function<std::string()> Foam::wetDEM::demCloud::stopReport() const
+{
+    return [this]() -> std::string
+    {
+        // the state that failed, for inspection only (not a restart point)
+        const fileName bad
+        (
+            mesh_.time().path()/"VTK"/"particles"/"guardStop.vtp"
+        );
+        try { system_.writeVTP(bad); } catch (...) {}
+        std::ostringstream m;
+        m.precision(10);
+        m << "The failing state (t = " << system_.time() << " s) is in " << bad
+          << "; the last good state is ";
+        if (lastWrite_ >= 0)
+        {
+            m << "time " << lastWrite_ << " (" << lastWriteDir_.c_str()
+              << "/dem/state.bin and the fluid fields there, the last write)";
+        }
+        else
+        {
+            m << "the initial one (nothing written yet: rerun from the start"
+              << " with a smaller writeInterval to keep one)";
+        }
+        return m.str();
+    };
+}
+
+
 void Foam::wetDEM::demCloud::evolve()
 {
     const scalar t = mesh_.time().value();
@@ -706,7 +741,7 @@ void Foam::wetDEM::demCloud::evolve()
         (
             n, std::max(0L, long(std::ceil((g.openAt - system_.time())/dt - 1e-9)))
         );
-        guarded(dict_, "time step", [&]{ system_.step(k); }, false);
+        guarded(dict_, "time step", [&]{ system_.step(k); }, false, stopReport());
         n -= k;
         system_.setWallActive(g.wall, false);
         if (std::none_of(gates_.begin(), gates_.end(), [](const gateState& o){ return o.open; }))
@@ -719,7 +754,7 @@ void Foam::wetDEM::demCloud::evolve()
     }
     if (n > 0)
     {
-        guarded(dict_, "time step", [&]{ system_.step(n); }, false);
+        guarded(dict_, "time step", [&]{ system_.step(n); }, false, stopReport());
     }
     checkAccounting();
     Info<< "DEM: t = " << system_.time() << ", " << n << " steps, "
@@ -783,6 +818,8 @@ void Foam::wetDEM::demCloud::write()
         writeDischarged();
         mkDir(rt.timePath()/"dem");
         system_.writeCheckpoint(rt.timePath()/"dem"/"state.bin");
+        lastWrite_ = rt.value();
+        lastWriteDir_ = rt.timePath();
         *stats_
             << system_.time() << ' ' << label(system_.particleCount()) << ' '
             << inserted() << ' ' << dischargedMass(system_.time()) << ' '

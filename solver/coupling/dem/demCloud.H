@@ -31,7 +31,9 @@ SourceFiles
 #include "demPropertiesReader.H"
 #include "dem/system.hpp"
 
+#include <functional>
 #include <memory>
+#include <string>
 #include <utility>
 
 namespace Foam
@@ -56,6 +58,14 @@ class demCloud
 
     //- DEM steps per fluid step at the last evolve
     label subSteps_ = 0;
+
+    //- Time and folder of the last DEM state written (-1: none yet)
+    scalar lastWrite_ = -1;
+    fileName lastWriteDir_;
+
+    //- Called on a DEM stop during the run: writes the failing state as
+    //  VTK/particles/guardStop.vtp and says where the last good state is
+    std::function<std::string()> stopReport() const;
 
     void addMeshWalls();
     void addAnalyticWalls();

@@ -5,6 +5,7 @@
 #include "demPropertiesReader.H"
 
 #include <cmath>
+#include <sstream>
 
 namespace
 {
@@ -251,6 +252,34 @@ void Foam::wetDEM::particleCoupling::update
     }
     cellOf_.swap(cellOf);
 
+    // the centre kernel puts a whole particle into one cell: one that alone
+    // fills its cell beyond 1 - epsMin cannot be represented (eps floored,
+    // the fluid continuity sees the whole particle jump between cells, and
+    // the pressure force becomes unphysical: a 12 mm sphere in 8 mm cells
+    // fell at twice free fall); the divided and smoothed kernels spread it
+    if (kernel_ == kernelType::centre)
+    {
+        for (label i = 0; i < N; ++i)
+        {
+            if (start_[i] == start_[i + 1]) continue;
+            const label c = cells_[start_[i]];
+            const scalar f = 4.0/3.0*dem::pi*std::pow(P.radius[i], 3)/V[c];
+            if (f > 1 - epsMin_)
+            {
+                FatalErrorInFunction
+                    << "Particle id " << P.id[i] << " (d = " << 2*P.radius[i]
+                    << " m) is larger than its cell " << c << ": alone it fills "
+                    << f << " of the cell volume " << V[c] << " m3, beyond 1 - epsMin = "
+                    << 1 - epsMin_ << ". The void-fraction kernel centre"
+                    << " (voidFraction in constant/couplingProperties) cannot"
+                    << " represent it; use voidFraction divided or smoothed, or"
+                    << " a mesh with cells larger than the particles. The"
+                    << " last written time holds the last good state."
+                    << exit(FatalError);
+            }
+        }
+    }
+
     // --- fluid fraction
     volScalarField solid
     (
@@ -271,12 +300,14 @@ void Foam::wetDEM::particleCoupling::update
         smooth(solid);
     }
     floored_ = 0;
+    scalar added = 0;   // fluid volume the floor adds [m3]
     scalarField& e = eps.primitiveFieldRef();
     forAll(e, c)
     {
         e[c] = 1 - phi[c];
         if (e[c] < epsMin_)
         {
+            added += (epsMin_ - e[c])*V[c];
             e[c] = epsMin_;
             ++floored_;
         }
@@ -288,7 +319,8 @@ void Foam::wetDEM::particleCoupling::update
         WarningInFunction
             << floored_ << " cells with a fluid fraction below epsMin = "
             << epsMin_ << " floored (particles as large as cells, or"
-            << " a packing denser than the mesh resolves); "
+            << " a packing denser than the mesh resolves); the floor adds "
+            << added/gSum(V) << " of the domain volume as fluid; "
             << flooredTotal_ << " cell-steps so far" << endl;
     }
 
@@ -361,6 +393,8 @@ void Foam::wetDEM::particleCoupling::setParticleForces
     mapWithKernel(Uk, ek);
 
     vector dragOnParticles(Zero);
+    const scalar deltaT = mesh_.time().deltaTValue();
+    dragStab_ = dragStability();
     for (label i = 0; i < N && i < label(beta_.size()); ++i)
     {
         if (start_[i] == start_[i + 1])
@@ -373,7 +407,17 @@ void Foam::wetDEM::particleCoupling::setParticleForces
         const scalar ep = atParticle(i, ek);
         const vector u(P.v[i].x(), P.v[i].y(), P.v[i].z());
         const scalar Vp = 4.0/3.0*dem::pi*std::pow(P.radius[i], 3);
-        vector F = (modelA_ ? beta_[i] : beta_[i]/ep)*(Up - u);
+        const scalar betaEff = modelA_ ? beta_[i] : beta_[i]/ep;
+        vector F = betaEff*(Up - u);
+        if (P.invMass[i] > 0 && betaEff*deltaT*P.invMass[i] > dragStab_.a)
+        {
+            dragStab_.a = betaEff*deltaT*P.invMass[i];
+            dragStab_.tau = 1/(betaEff*P.invMass[i]);
+            dragStab_.d = 2*P.radius[i];
+            dragStab_.eps = ep;
+            dragStab_.id = P.id[i];
+            dragStab_.cell = cells_[start_[i]];
+        }
         dragOnParticles += beta_[i]*(Up - u);
         if (modelA_ && pressureGradient_)
         {
@@ -395,6 +439,40 @@ void Foam::wetDEM::particleCoupling::setParticleForces
     }
     const scalar scale = max(mag(dragOnParticles), mag(fromFluid));
     lastImbalance_ = scale > VSMALL ? mag(dragOnParticles - fromFluid)/scale : 0;
+
+    if (dragStab_.a > 1 && dragStab_.a <= 2 && !overshootWarned_)
+    {
+        overshootWarned_ = true;
+        WarningInFunction
+            << "The drag relaxation time m/beta = " << dragStab_.tau
+            << " s of particle id " << dragStab_.id << " is shorter than the"
+            << " fluid step deltaT = " << deltaT << " s: its slip velocity"
+            << " overshoots and oscillates (factor " << 1 - dragStab_.a
+            << " per step); it stops at 2 x (see below). Reported once." << endl;
+    }
+}
+
+
+std::string Foam::wetDEM::particleCoupling::dragInstability() const
+{
+    if (dragStab_.a <= 2)
+    {
+        return std::string();
+    }
+    const scalar deltaT = mesh_.time().deltaTValue();
+    std::ostringstream m;
+    m.precision(4);
+    m   << "The explicit drag is unstable at t = " << mesh_.time().value()
+        << " s: particle id " << dragStab_.id << " (d = " << dragStab_.d
+        << " m, in cell " << dragStab_.cell << ", eps " << dragStab_.eps
+        << ", drag " << dragName_ << ") has the drag relaxation time m/beta = "
+        << dragStab_.tau << " s, shorter than half the fluid step deltaT = "
+        << deltaT << " s (system/controlDict). The drag, held over a fluid"
+        << " step, would multiply its slip velocity by 1 - deltaT beta/m = "
+        << 1 - dragStab_.a << " each step (|.| > 1: a blow-up). Lower deltaT"
+        << " to <= " << dragStab_.tau << " s. Likely cause: small particles, a"
+        << " viscous fluid (nu in constant/transportProperties) or a dense bed.";
+    return m.str();
 }
 
 

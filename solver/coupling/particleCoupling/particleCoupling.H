@@ -59,6 +59,7 @@ Usage
 #include "demCloud.H"
 #include "dragLaws.H"
 
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -96,6 +97,16 @@ private:
     std::vector<dem::Vec3> stencil_;
 
     label floored_ = 0, flooredTotal_ = 0, fullSearches_ = 0;
+
+    //- Explicit-drag stability at the last setParticleForces: the largest
+    //  a = deltaT beta_i/m_i (Model B: beta_i/eps_i) and where it is
+    struct dragStability
+    {
+        scalar a = 0, tau = 0, d = 0, eps = 1;
+        label id = -1, cell = -1;
+    };
+    dragStability dragStab_;
+    bool overshootWarned_ = false;
     scalar lastImbalance_ = 0;
 
     label locate(const point& x, label guess);
@@ -152,6 +163,14 @@ public:
     );
 
     void report(Ostream& os, scalar deltaT) const;
+
+    //- Empty while the explicit drag is stable; else the reason, naming
+    //  the particle, its cell and deltaT. The drag force is held constant
+    //  over a fluid step deltaT, so a free particle's slip velocity is
+    //  multiplied by (1 - deltaT/tau), tau = m/beta, each step: it
+    //  oscillates for deltaT > tau and grows without bound for
+    //  deltaT > 2 tau.
+    std::string dragInstability() const;
     label flooredCells() const { return floored_; }
     scalar momentumImbalance() const { return lastImbalance_; }
 };
