@@ -170,5 +170,58 @@ ok = np.all(np.isfinite(s)) and s[:, 8].max() < 0.2 and s[-1, 15] >= 2
 print(('PASS' if ok else 'FAIL') + ' water40: largest agglomerate %d particles, %d bridges, %d of 400 left, max overlap ratio %.3f (bound 0.2)' % (s[-1, 15], s[-1, 10], 400 - s[-1, 1], s[:, 8].max()))
 raise SystemExit(0 if ok else 1)"
 
+# --- stops during the run: at the first bad step, the last good state kept --
+stops() {  # stops name regex...: the run took steps, failed, and its log matches every regex
+    local name="$1" c="$work/$1"; shift
+    local ok=1
+    grep -q '^DEM: t = ' "$c/log" || { ok=0; echo "    it took no step"; }
+    grep -q '^End' "$c/log" && { ok=0; echo "    it ran to its end"; }
+    for re in "$@"; do
+        grep -Eq "$re" "$c/log" || { ok=0; echo "    missing in message: $re"; }
+    done
+    if [ $ok = 1 ]; then
+        echo "PASS $name: $(grep -E -m1 "${@: -1}" "$c/log" | cut -c1-200)"
+    else
+        echo "FAIL $name"; tail -15 "$c/log" | sed 's/^/    | /'; fails=$((fails + 1)); return 1
+    fi
+}
+# dt = 0.91 x the hard bound 1 x Rayleigh time (wetHopper, the bed packed in the
+# cylinder falls into the cone): a Hertz contact of ~2.5 steps overshoots; libDEM's
+# guard stops at the first step beyond maxOverlapRatio naming particle and wall; the
+# failing state goes to VTK/particles/guardStop.vtp, the message names the last write
+# as the last good state, and a restart from it with dt 0.2 x Rayleigh time runs to the end
+run guardStop "$hopper" "sed -i 's/timeStep        { dt 0; rayleighFraction 0.2; hardLimit 0.5; }/timeStep        { dt 1.3e-4; rayleighFraction 0.2; hardLimit 1; }/' $P"
+stops guardStop 'DEM stopped' 'overlap beyond the bound' 'id [0-9]+' \
+    'time step too large' 'guardStop.vtp' 'the last good state is time 0.075 .*/0.075/dem/state.bin'
+[ -f "$work/guardStop/VTK/particles/guardStop.vtp" ] || { echo "FAIL guardStop: no guardStop.vtp"; fails=$((fails + 1)); }
+(
+    cd "$work/guardStop" && sed -i 's/dt 1.3e-4;/dt 2.8e-5;/' $P && sed -i 's/^startFrom .*/startFrom latestTime;/' $C \
+        && timeout 300 wetDEMFoam > log.restart 2>&1 && grep -q 'restarting the DEM from .*0.075/dem/state.bin' log.restart \
+        && grep -q '^End' log.restart
+) && echo "PASS guardStopRestart: restarted from 0.075 with dt 2.8e-5 s, ran to 0.1" \
+  || { echo "FAIL guardStopRestart"; tail -15 "$work/guardStop/log.restart" | sed 's/^/    | /'; fails=$((fails + 1)); }
+
+# the drag turns unstable during the run: a 40 um sphere (tau 0.31 ms) poured at
+# t = 0.025 s into the water with deltaT 1 ms: the run stops at the first step
+# with it, naming it, and writes that time (its fluid and DEM state still good)
+cat > "$work/fines" << 'END'
+    fines
+    {
+        material    steel;
+        diameter    { distribution constant; d 4e-5; }
+        count       1;
+        mode        pour;
+        rate        1000;
+        start       0.025;
+        region      { type box; min (0.022 0.022 0.2); max (0.026 0.026 0.21); }
+    }
+}
+END
+run dragUnstableMidRun "$sphere" "sed -i '\$d' $P && cat $work/fines >> $P"
+stops dragUnstableMidRun 'explicit drag is unstable at t = 0.026 s: particle id 1' 'deltaT = 0.001 s .system/controlDict' \
+    'The last good state is written at time 0.026'
+[ -f "$work/dragUnstableMidRun/0.026/dem/state.bin" ] && [ -f "$work/dragUnstableMidRun/0.026/U" ] \
+    || { echo "FAIL dragUnstableMidRun: 0.026 not written"; fails=$((fails + 1)); }
+
 echo "extremes: $fails failed"
 [ $fails = 0 ]
