@@ -15,10 +15,10 @@ cp -r "$src"/Allrun "$src"/Allclean "$src"/caseParameters "$src"/validate "$src"
 rm -f "$c"/constant/demProperties "$c"/constant/caseSummary
 cd "$c" || exit 1
 export WETDEMFOAM_DIR="$top"
-./Allrun -test variant=paper waterContent=0.2 particles=3000 endTime=0.8 > log.Allrun 2>&1
+./Allrun -test variant=paper waterContent=0.2 particles=3000 endTime=0.8 > Allrun.out 2>&1
 st=$?
-grep -E "PASS|FAIL" log.Allrun
-[ $st = 0 ] || { tail -20 log.Allrun; exit 1; }
+grep -E "PASS|FAIL" Allrun.out
+[ $st = 0 ] || { tail -20 Allrun.out; exit 1; }
 # bridges formed (column 11 of the statistics, the bridge count, is positive at some write)
 bridges=$(awk '!/^#/ && $11 > m { m = $11 } END { print m + 0 }' postProcessing/dem/0/demStatistics.dat)
 if [ "$bridges" -gt 0 ]; then
