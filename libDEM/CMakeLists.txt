@@ -26,8 +26,15 @@ target_include_directories(dem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# -fno-math-errno: sqrt compiles to the bare instruction (no errno branch); results unchanged.
+# -ffp-contract=off: no fused multiply-add contraction, so the bits do not depend on how the
+# compiler shaped a loop (the batched dry pair loop and the one-pair wet loop give the same bits;
+# test WetContact.WetLawWithoutLiquidGivesTheDryBits), nor on LIBDEM_MARCH.
+# LIBDEM_MARCH: the instruction set; default the build machine's (AVX-512 here).
+# -DLIBDEM_MARCH=x86-64-v2 builds a binary that runs on any x86-64 of the last decade.
+set(LIBDEM_MARCH "native" CACHE STRING "-march for Release builds of libDEM")
 target_compile_options(dem PRIVATE -Wall -Wextra -Wpedantic
-  $<$<CONFIG:Release>:-O3 -march=x86-64-v2>)
+  $<$<CONFIG:Release>:-O3 -march=${LIBDEM_MARCH} -fno-math-errno -ffp-contract=off>)
 
 if(LIBDEM_VTK)
   find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel IOXML)

@@ -6,7 +6,7 @@ history, conical hopper from the same STL (cylinder radius 40 mm, cone half-angl
 orifice 16 mm), time step 0.2 of Rayleigh, same skin; random pack, settle on a closed gate, a
 timed static phase, then discharge. Prints particle-steps per second of each code per phase,
 their ratio, peak memory per particle (/usr/bin/time) and the discharge mass flow of both
-against Beverloo. Medians over --repeat runs.
+against Beverloo. Medians over --repeat runs, the two codes alternating.
 
 usage: compare_liggghts.py --bench build/libDEM/bench_hopper [--n 20000 80000] [--E 2.7e6 5e6]
                            [--threads 1 2] [--repeat 3] [--settle 0.4] [--static 2000] [--discharge 0.4]
@@ -83,8 +83,11 @@ def main():
                                      capture_output=True, text=True, env=env).stdout
                 geo = dict(re.findall(r"(\w+)=(\S+)", re.search(r"GEOMETRY (.*)", out).group(1)))
                 for th in a.threads:
-                    L = [libdem(a, n, E, th, work) for _ in range(a.repeat)]
-                    G = [liggghts(a, n, E, th, work, geo) for _ in range(a.repeat)]
+                    # alternate the two codes, so that a change of the machine's load hits both
+                    L, G = [], []
+                    for _ in range(a.repeat):
+                        L.append(libdem(a, n, E, th, work))
+                        G.append(liggghts(a, n, E, th, work, geo))
                     med = lambda R, k: statistics.median(r[k] for r in R)
                     print("%7d %8.3g %3d | %.3e / %.3e | %.3e / %.3e | %5.2f / %5.2f | %6.0f / %6.0f | %.4f %.4f" % (
                         n, E, th, med(L, "static"), med(G, "static"), med(L, "discharge"), med(G, "discharge"),

@@ -18,6 +18,184 @@ namespace dem {
 
 namespace {
 
+// The dry particle-particle loop in batches: pass 1 scans the list rows and collects the
+// touching pairs (clearing the history of pairs that separated), pass 2 computes the square
+// roots and the division of up to kBatch contacts in one vectorisable loop (the dependent chain
+// sqrt(d^2) -> 1/(d rs msum) -> sqrt(R* delta) -> sqrt(m* a) of one contact no longer stalls the
+// loop), pass 3 evaluates the slots contact by contact in list order. Every quantity is computed
+// by the same expression as in the one-pair loop, and forces are accumulated in the same order
+// (F[j] at once, F[i] at the end of its row), so the results are bitwise the same.
+constexpr int kBatch = 64;
+constexpr Index kPrefetch = 12;  // list pairs ahead
+
+struct PairBatch {
+    alignas(64) double dx[kBatch], dy[kBatch], dz[kBatch], d2[kBatch], rs[kBatch], ms[kBatch], rr[kBatch];
+    alignas(64) double nx[kBatch], ny[kBatch], nz[kBatch], delta[kBatch], reff[kBatch], meff[kBatch], a[kBatch],
+        ds[kBatch];
+    Index i[kBatch], j[kBatch], k[kBatch];
+    int n = 0;
+};
+
+template <class Law>
+void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRatio) {
+    using NL = typename Law::Normal;
+    constexpr int H = Law::historySize;
+    Particles& p = s.p;
+    const Index N = static_cast<Index>(p.size());
+    const double dt = s.dt;
+    const int nMat = s.nMat;
+    const PairCoeffs* C = s.coeffs.data();
+    const HotParticle* HP = s.hot.data();
+    const Index* start = s.start.data();
+    const Index* nbr = s.nbr.data();
+    double* hist = s.hist.data();
+    std::uint8_t* act = s.active.data();
+    PairBatch b;
+    Index row = -1;  // row whose F[i], T[i] sums are open
+    Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
+    long ncl = 0;
+    double mr = maxRatio;
+    const Index kEnd = start[N];
+
+    auto flushRow = [&]() {
+        if (row >= 0) {
+            F[row] += Fi;
+            T[row] += Ti;
+        }
+        Fi.setZero();
+        Ti.setZero();
+    };
+    auto process = [&]() {
+        const int n = b.n;
+        // pass 2: square roots and the division, vectorisable (no loop-carried dependence)
+        for (int m = 0; m < n; ++m) {
+            const double d = std::sqrt(b.d2[m]);
+            const double inv = 1.0 / (d * b.rs[m] * b.ms[m]);
+            const double sc = b.rs[m] * b.ms[m] * inv;
+            b.nx[m] = b.dx[m] * sc;
+            b.ny[m] = b.dy[m] * sc;
+            b.nz[m] = b.dz[m] * sc;
+            const double delta = b.rs[m] - d;
+            b.delta[m] = delta;
+            const double reff = b.rr[m] * d * b.ms[m] * inv;
+            b.reff[m] = reff;
+            const double meff = d * b.rs[m] * inv;
+            b.meff[m] = meff;
+            const double a = std::sqrt(std::max(reff * delta, 0.0));
+            b.a[m] = a;
+            b.ds[m] = NL::dampingScaleOf(meff, a);
+        }
+        // pass 3: the slots, contact by contact in list order
+        for (int m = 0; m < n; ++m) {
+            const Index i = b.i[m], j = b.j[m], k = b.k[m];
+            if (i != row) {
+                flushRow();
+                row = i;
+            }
+            const HotParticle& hi = HP[i];
+            const HotParticle& hj = HP[j];
+            ContactGeometry g;
+            g.delta = b.delta[m];
+            if (!(g.delta > 0.0)) {  // d rounded up to R_i + R_j: not touching (as evaluate)
+                if (act[k]) {
+                    act[k] = 0;
+                    if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
+                }
+                continue;
+            }
+            const double Ri = hi.r, Rj = hj.r;
+            g.n = Vec3(b.nx[m], b.ny[m], b.nz[m]);
+            g.Reff = b.reff[m];
+            g.invMi = hi.invM;
+            g.invMj = hj.invM;
+            g.meff = b.meff[m];
+            g.a = b.a[m];
+            g.dampScale = b.ds[m];
+            const double ci = Ri - 0.5 * g.delta, cj = Rj - 0.5 * g.delta;
+            g.vrel = hi.v - hj.v - (ci * hi.w + cj * hj.w).cross(g.n);
+            g.vn = g.vrel.dot(g.n);
+            g.vt = g.vrel - g.vn * g.n;
+            g.wrel = hi.w - hj.w;
+            g.Ri = Ri;
+            g.Rj = Rj;
+            g.invIi = hi.invI;
+            g.invIj = hj.invI;
+            g.dt = dt;
+            g.i = i;
+            g.j = j;
+            g.mi = hi.mat;
+            g.mj = hj.mat;
+            const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
+            ContactForce cf;
+            double fe;
+            Law::evaluateTouching(g, c, hist + static_cast<std::ptrdiff_t>(k) * H, cf, fe);
+            act[k] = 1;
+            const Vec3 fc = cf.fn * g.n + cf.ft;
+            const Vec3 nxt = g.n.cross(cf.ft);
+            Fi += fc;
+            F[j] -= fc;
+            Ti += cf.mroll - ci * nxt;
+            T[j] -= cf.mroll + cj * nxt;
+            ++ncl;
+            mr = std::max(mr, g.delta / std::min(Ri, Rj));
+        }
+        b.n = 0;
+    };
+
+    // pass 1, over this thread's rows (static schedule: one contiguous chunk, in order)
+#pragma omp for schedule(static) nowait
+    for (Index i = 0; i < N; ++i) {
+        const Index kb = start[i], ke = start[i + 1];
+        if (kb == ke) continue;
+        const HotParticle& hi = HP[i];
+        const Vec3 xi = hi.x;
+        const double Ri = hi.r;
+        for (Index k = kb; k < ke; ++k) {
+            // the gather of HP[j] misses the caches (measured: the loads of hj took ~45 % of this
+            // pass): fetch the partner a few pairs ahead, both lines, and its force/torque slots
+            if (k + kPrefetch < kEnd) {
+                const Index jp = nbr[k + kPrefetch];
+                __builtin_prefetch(&HP[jp]);
+                __builtin_prefetch(reinterpret_cast<const char*>(&HP[jp]) + 64);
+                __builtin_prefetch(&F[jp], 1);
+                __builtin_prefetch(&T[jp], 1);
+            }
+            const Index j = nbr[k];
+            const HotParticle& hj = HP[j];
+            const Vec3 dx = xi - hj.x;
+            const double d2 = dx.squaredNorm();
+            const double Rj = hj.r;
+            const double rs = Ri + Rj;
+            const double msum = hi.invM + hj.invM;
+            // branch-free append (touching or not is a coin flip in a dense bed: the branch was
+            // mispredicted often); a pair is kept when touching and not both fixed
+            const bool touch = d2 < rs * rs;
+            const int m = b.n;
+            b.dx[m] = dx.x();
+            b.dy[m] = dx.y();
+            b.dz[m] = dx.z();
+            b.d2[m] = d2;
+            b.rs[m] = rs;
+            b.ms[m] = msum;
+            b.rr[m] = Ri * Rj;
+            b.i[m] = i;
+            b.j[m] = j;
+            b.k[m] = k;
+            b.n += touch & (msum != 0.0);
+            if (!touch & (act[k] != 0)) {  // separated: the history is dropped
+                act[k] = 0;
+                if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
+            }
+            if (b.n == kBatch) process();
+        }
+    }
+    process();
+    flushRow();
+    nc += ncl;
+    maxRatio = mr;
+#pragma omp barrier
+}
+
 template <class Law>
 void forcesKernel(System::State& s) {
     using A = typename Law::Adhesion;
@@ -93,87 +271,91 @@ void forcesKernel(System::State& s) {
         }
 
         // particle-particle
-#pragma omp for schedule(static)
-        for (Index i = 0; i < N; ++i) {
-            const Index kb = start[i], ke = start[i + 1];
-            if (kb == ke) continue;
-            const HotParticle& hi = HP[i];
-            const Vec3 xi = hi.x;
-            const double Ri = hi.r;
-            const int mi = hi.mat * nMat;
-            Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
-            for (Index k = kb; k < ke; ++k) {
-                const Index j = nbr[k];
-                const HotParticle& hj = HP[j];
-                const Vec3 dx = xi - hj.x;
-                const double d2 = dx.squaredNorm();
-                const double Rj = hj.r;
-                const double rs = Ri + Rj;
-                if constexpr (!A::enabled) {
-                    if (d2 >= rs * rs) {
+        if constexpr (!A::enabled) {
+            pairLoopBatched<Law>(s, F, T, nc, maxRatio);
+        } else {
+    #pragma omp for schedule(static)
+            for (Index i = 0; i < N; ++i) {
+                const Index kb = start[i], ke = start[i + 1];
+                if (kb == ke) continue;
+                const HotParticle& hi = HP[i];
+                const Vec3 xi = hi.x;
+                const double Ri = hi.r;
+                const int mi = hi.mat * nMat;
+                Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
+                for (Index k = kb; k < ke; ++k) {
+                    const Index j = nbr[k];
+                    const HotParticle& hj = HP[j];
+                    const Vec3 dx = xi - hj.x;
+                    const double d2 = dx.squaredNorm();
+                    const double Rj = hj.r;
+                    const double rs = Ri + Rj;
+                    if constexpr (!A::enabled) {
+                        if (d2 >= rs * rs) {
+                            if (act[k]) {
+                                act[k] = 0;
+                                if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
+                            }
+                            continue;
+                        }
+                    }
+                    const double msum = hi.invM + hj.invM;
+                    if (msum == 0.0) continue;  // two fixed particles
+                    const double d = std::sqrt(d2);
+                    // one division for 1/d, R* = R_i R_j / (R_i + R_j) and m* = 1/(1/m_i + 1/m_j)
+                    const double inv = 1.0 / (d * rs * msum);
+                    ContactGeometry g;
+                    g.n = dx * (rs * msum * inv);
+                    g.delta = rs - d;
+                    g.Reff = Ri * Rj * d * msum * inv;
+                    g.invMi = hi.invM;
+                    g.invMj = hj.invM;
+                    g.meff = d * rs * inv;
+                    g.a = g.delta > 0.0 ? std::sqrt(g.Reff * g.delta) : 0.0;
+                    const double ci = Ri - 0.5 * g.delta, cj = Rj - 0.5 * g.delta;
+                    g.vrel = hi.v - hj.v - (ci * hi.w + cj * hj.w).cross(g.n);
+                    g.vn = g.vrel.dot(g.n);
+                    g.vt = g.vrel - g.vn * g.n;
+                    g.wrel = hi.w - hj.w;
+                    g.Ri = Ri;
+                    g.Rj = Rj;
+                    g.invIi = hi.invI;
+                    g.invIj = hj.invI;
+                    g.dt = dt;
+                    g.i = i;
+                    g.j = j;
+                    g.mi = hi.mat;
+                    g.mj = hj.mat;
+                    g.user = user;
+                    const PairCoeffs& c = C[mi + hj.mat];
+                    ContactForce cf;
+                    double fe;
+                    const bool alive = Law::evaluate(g, c, hist + static_cast<std::ptrdiff_t>(k) * H, cf, fe);
+                    if (!alive) {
                         if (act[k]) {
                             act[k] = 0;
                             if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
                         }
                         continue;
                     }
-                }
-                const double msum = hi.invM + hj.invM;
-                if (msum == 0.0) continue;  // two fixed particles
-                const double d = std::sqrt(d2);
-                // one division for 1/d, R* = R_i R_j / (R_i + R_j) and m* = 1/(1/m_i + 1/m_j)
-                const double inv = 1.0 / (d * rs * msum);
-                ContactGeometry g;
-                g.n = dx * (rs * msum * inv);
-                g.delta = rs - d;
-                g.Reff = Ri * Rj * d * msum * inv;
-                g.invMi = hi.invM;
-                g.invMj = hj.invM;
-                g.meff = d * rs * inv;
-                g.a = g.delta > 0.0 ? std::sqrt(g.Reff * g.delta) : 0.0;
-                const double ci = Ri - 0.5 * g.delta, cj = Rj - 0.5 * g.delta;
-                g.vrel = hi.v - hj.v - (ci * hi.w + cj * hj.w).cross(g.n);
-                g.vn = g.vrel.dot(g.n);
-                g.vt = g.vrel - g.vn * g.n;
-                g.wrel = hi.w - hj.w;
-                g.Ri = Ri;
-                g.Rj = Rj;
-                g.invIi = hi.invI;
-                g.invIj = hj.invI;
-                g.dt = dt;
-                g.i = i;
-                g.j = j;
-                g.mi = hi.mat;
-                g.mj = hj.mat;
-                g.user = user;
-                const PairCoeffs& c = C[mi + hj.mat];
-                ContactForce cf;
-                double fe;
-                const bool alive = Law::evaluate(g, c, hist + static_cast<std::ptrdiff_t>(k) * H, cf, fe);
-                if (!alive) {
-                    if (act[k]) {
-                        act[k] = 0;
-                        if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
+                    act[k] = 1;
+                    if constexpr (A::enabled) {
+                        if (pairEv && A::pending(g, hist + static_cast<std::ptrdiff_t>(k) * H + HA)) pairEv->push_back(k);
                     }
-                    continue;
+                    const Vec3 fc = cf.fn * g.n + cf.ft;
+                    const Vec3 nxt = g.n.cross(cf.ft);
+                    Fi += fc;
+                    F[j] -= fc;
+                    Ti += cf.mroll - ci * nxt;
+                    T[j] -= cf.mroll + cj * nxt;
+                    if (g.delta > 0.0) {
+                        ++nc;
+                        maxRatio = std::max(maxRatio, g.delta / std::min(Ri, Rj));
+                    }
                 }
-                act[k] = 1;
-                if constexpr (A::enabled) {
-                    if (pairEv && A::pending(g, hist + static_cast<std::ptrdiff_t>(k) * H + HA)) pairEv->push_back(k);
-                }
-                const Vec3 fc = cf.fn * g.n + cf.ft;
-                const Vec3 nxt = g.n.cross(cf.ft);
-                Fi += fc;
-                F[j] -= fc;
-                Ti += cf.mroll - ci * nxt;
-                T[j] -= cf.mroll + cj * nxt;
-                if (g.delta > 0.0) {
-                    ++nc;
-                    maxRatio = std::max(maxRatio, g.delta / std::min(Ri, Rj));
-                }
+                F[i] += Fi;
+                T[i] += Ti;
             }
-            F[i] += Fi;
-            T[i] += Ti;
         }
 
         // particle-wall: the wall is body j with infinite radius and mass

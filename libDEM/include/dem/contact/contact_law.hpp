@@ -38,22 +38,7 @@ struct ContactLaw {
                                 double& fe) {
         if (g.delta > 0.0) {
             g.dampScale = N::dampingScale(g);
-            out.fn = N::force(g, c, fe);
-            if constexpr (A::enabled) {
-                // the adhesion slot may change the sliding friction (wet-friction lubrication model)
-                const double mu = A::friction(g, c, h + historyT + historyR);
-                if (mu != c.mu) {
-                    PairCoeffs cw = c;
-                    cw.mu = mu;
-                    out.ft = T::template force<N>(g, cw, out.fn, h);
-                } else {
-                    out.ft = T::template force<N>(g, c, out.fn, h);
-                }
-            } else {
-                out.ft = T::template force<N>(g, c, out.fn, h);
-            }
-            out.mroll = R::torque(g, c, out.fn, fe, h + historyT);
-            if constexpr (A::enabled) A::apply(g, c, h + historyT + historyR, out);
+            evaluateTouching(g, c, h, out, fe);
             return true;
         }
         fe = 0.0;
@@ -62,6 +47,29 @@ struct ContactLaw {
             return A::apply(g, c, h + historyT + historyR, out);
         }
         return false;
+    }
+
+    // The touching branch of evaluate (g.delta > 0), with g.dampScale already set
+    // (N::dampingScaleOf(g.meff, g.a)): the batched force loop computes the square roots of many
+    // contacts at once.
+    DEM_INLINE static void evaluateTouching(const ContactGeometry& g, const PairCoeffs& c, double* h, ContactForce& out,
+                                        double& fe) {
+        out.fn = N::force(g, c, fe);
+        if constexpr (A::enabled) {
+            // the adhesion slot may change the sliding friction (wet-friction lubrication model)
+            const double mu = A::friction(g, c, h + historyT + historyR);
+            if (mu != c.mu) {
+                PairCoeffs cw = c;
+                cw.mu = mu;
+                out.ft = T::template force<N>(g, cw, out.fn, h);
+            } else {
+                out.ft = T::template force<N>(g, c, out.fn, h);
+            }
+        } else {
+            out.ft = T::template force<N>(g, c, out.fn, h);
+        }
+        out.mroll = R::torque(g, c, out.fn, fe, h + historyT);
+        if constexpr (A::enabled) A::apply(g, c, h + historyT + historyR, out);
     }
 
     static double elasticEnergy(const ContactGeometry& g, const PairCoeffs& c, const double* h) {

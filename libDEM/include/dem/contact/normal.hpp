@@ -31,7 +31,8 @@ struct NormalHertz {
     // Stored elastic energy 2/5 f_e delta.
     DEM_INLINE static double energy(double fe, double delta) { return 0.4 * fe * delta; }
     // sqrt(m* a): one square root serves normal and tangential damping.
-    DEM_INLINE static double dampingScale(const ContactGeometry& g) { return std::sqrt(g.meff * g.a); }
+    DEM_INLINE static double dampingScale(const ContactGeometry& g) { return dampingScaleOf(g.meff, g.a); }
+    DEM_INLINE static double dampingScaleOf(double meff, double a) { return std::sqrt(meff * a); }
 
     // Total normal force (elastic + damping) along n; fe returns the elastic part.
     DEM_INLINE static double force(const ContactGeometry& g, const PairCoeffs& c, double& fe) {
@@ -51,7 +52,8 @@ struct NormalLinear {
     DEM_INLINE static double stiffness(const ContactGeometry&, const PairCoeffs& c) { return c.kn; }
     DEM_INLINE static double tangentialStiffness(const ContactGeometry&, const PairCoeffs& c) { return c.kt; }
     DEM_INLINE static double energy(double fe, double delta) { return 0.5 * fe * delta; }
-    DEM_INLINE static double dampingScale(const ContactGeometry& g) { return std::sqrt(g.meff); }
+    DEM_INLINE static double dampingScale(const ContactGeometry& g) { return dampingScaleOf(g.meff, g.a); }
+    DEM_INLINE static double dampingScaleOf(double meff, double) { return std::sqrt(meff); }
 
     DEM_INLINE static double force(const ContactGeometry& g, const PairCoeffs& c, double& fe) {
         fe = elastic(g, c);
