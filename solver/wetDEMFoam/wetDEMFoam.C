@@ -70,6 +70,16 @@ int main(int argc, char *argv[])
     #include "initContinuityErrs.H"
     scalar lastGlobalContErr = 0;
 
+    // wall time of each part of a coupling step (see costSplit.H); the
+    // particle coupling times its own parts
+    wetDEM::costSplit ownCost;
+    wetDEM::costSplit& cost = particleForces ? particleForces->cost() : ownCost;
+    cost.reset();
+    auto nParticles = [&]() -> long
+    {
+        return demParticles ? long(demParticles->system().particles().size()) : 0;
+    };
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -79,11 +89,13 @@ int main(int argc, char *argv[])
         #include "setDeltaT.H"
 
         ++runTime;
+        cost.startStep();
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         if (demParticles)
         {
+            wetDEM::costSplit::scope timer(cost, wetDEM::costSplit::dem);
             demParticles->evolve();
         }
 
@@ -98,6 +110,7 @@ int main(int argc, char *argv[])
             epsPhi = epsf*phi;
 
             // --- Pressure-velocity PIMPLE corrector loop
+            auto tFluid = wetDEM::costSplit::clock::now();
             while (pimple.loop())
             {
                 #include "updateMomentumExchange.H"
@@ -109,6 +122,8 @@ int main(int argc, char *argv[])
                     #include "pEqn.H"
                 }
             }
+
+            cost.add(wetDEM::costSplit::fluid, wetDEM::costSplit::seconds(tFluid));
 
             cumulativeContErr += lastGlobalContErr;
             Info<< "fluid volume: cumulative continuity error "
@@ -145,8 +160,18 @@ int main(int argc, char *argv[])
         {
             demParticles->write();
         }
+        cost.endStep();
+        if (demParticles && runTime.writeTime())
+        {
+            cost.writeInterval(Info, nParticles());
+        }
 
         runTime.printExecutionTime(Info);
+    }
+
+    if (demParticles)
+    {
+        cost.writeTotal(Info, nParticles());
     }
 
     Info<< "End\n" << endl;

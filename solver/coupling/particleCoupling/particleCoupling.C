@@ -136,6 +136,7 @@ Foam::wetDEM::particleCoupling::particleCoupling
         if (i*i + j*j + l*l <= 2)
         {
             stencil_.emplace_back(dem::Vec3(i, j, l)*(2.0/3.0));
+            stencilRadius_ = max(stencilRadius_, stencil_.back().norm());
         }
     }
 }
@@ -159,6 +160,27 @@ Foam::label Foam::wetDEM::particleCoupling::locate(const point& x, label guess)
     }
     ++fullSearches_;
     return mesh_.findCell(x);
+}
+
+
+Foam::scalar Foam::wetDEM::particleCoupling::insideDistance
+(
+    const point& x,
+    label c
+) const
+{
+    // the smallest distance from x to the planes of the cell's faces,
+    // positive inside (face area vectors point out of the owner)
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const labelList& own = mesh_.faceOwner();
+    scalar d = GREAT;
+    for (const label f : mesh_.cells()[c])
+    {
+        const scalar s = ((Cf[f] - x) & Sf[f])/mag(Sf[f]);
+        d = min(d, own[f] == c ? s : -s);
+    }
+    return d;
 }
 
 
@@ -216,6 +238,8 @@ void Foam::wetDEM::particleCoupling::update
     const scalarField& V = mesh_.V();
 
     // --- locate, and the kernel weights of each particle
+    {
+    costSplit::scope timer(cost_, costSplit::locate);
     std::unordered_map<dem::GlobalId, label> cellOf;
     cellOf.reserve(N);
     start_.assign(N + 1, 0);
@@ -234,6 +258,15 @@ void Foam::wetDEM::particleCoupling::update
             if (kernel_ == kernelType::divided)
             {
                 const scalar w = 1.0/stencil_.size();
+                // a sphere whose sub-points all lie inside its (convex)
+                // cell needs no sub-point search: every weight goes to c
+                if (insideDistance(x, c) >= stencilRadius_*P.radius[i])
+                {
+                    cells_.push_back(c);
+                    weights_.push_back(1);
+                    start_[i + 1] = cells_.size();
+                    continue;
+                }
                 for (const dem::Vec3& s : stencil_)
                 {
                     const dem::Vec3 y = P.x[i] + P.radius[i]*s;
@@ -251,6 +284,7 @@ void Foam::wetDEM::particleCoupling::update
         start_[i + 1] = cells_.size();
     }
     cellOf_.swap(cellOf);
+    }
 
     // the centre kernel puts a whole particle into one cell: one that alone
     // fills its cell beyond 1 - epsMin cannot be represented (eps floored,
@@ -281,6 +315,7 @@ void Foam::wetDEM::particleCoupling::update
     }
 
     // --- fluid fraction
+    auto t0 = costSplit::clock::now();
     volScalarField solid
     (
         IOobject("solidFraction", mesh_.time().timeName(), mesh_),
@@ -324,7 +359,10 @@ void Foam::wetDEM::particleCoupling::update
             << flooredTotal_ << " cell-steps so far" << endl;
     }
 
+    cost_.add(costSplit::eps, costSplit::seconds(t0));
+
     // --- drag coefficients from the old flow at the particles
+    costSplit::scope dragTimer(cost_, costSplit::drag);
     volVectorField Uk("Ukernel", U);
     volScalarField ek("epskernel", eps);
     mapWithKernel(Uk, ek);
@@ -383,6 +421,7 @@ void Foam::wetDEM::particleCoupling::setParticleForces
     const vector& g
 )
 {
+    costSplit::scope timer(cost_, costSplit::forces);
     dem::System& sys = cloud_.system();
     const dem::Particles& P = sys.particles();
     const label N = P.size();

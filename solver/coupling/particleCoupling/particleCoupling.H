@@ -58,6 +58,7 @@ Usage
 #include "volFields.H"
 #include "demCloud.H"
 #include "dragLaws.H"
+#include "costSplit.H"
 
 #include <string>
 #include <unordered_map>
@@ -95,6 +96,8 @@ private:
     std::vector<scalar> beta_;
     //- Unit-sphere sub-points of the divided kernel
     std::vector<dem::Vec3> stencil_;
+    //- Largest distance of a sub-point from the centre, in radii
+    scalar stencilRadius_ = 0;
 
     label floored_ = 0, flooredTotal_ = 0, fullSearches_ = 0;
 
@@ -109,7 +112,13 @@ private:
     bool overshootWarned_ = false;
     scalar lastImbalance_ = 0;
 
+    //- Wall time of each part of the coupling step (the solver adds DEM
+    //  and fluid)
+    costSplit cost_;
+
     label locate(const point& x, label guess);
+    //- Smallest distance from x to the face planes of cell c (inside > 0)
+    scalar insideDistance(const point& x, label c) const;
     void smooth(volScalarField& f) const;
     void smooth(volVectorField& f) const;
     scalar meanDiameter() const;
@@ -173,6 +182,7 @@ public:
     std::string dragInstability() const;
     label flooredCells() const { return floored_; }
     scalar momentumImbalance() const { return lastImbalance_; }
+    costSplit& cost() { return cost_; }
 };
 
 } // End namespace wetDEM
