@@ -91,3 +91,31 @@ if (coupling.solveFluid() && !particleExchange)
 }
 Info<< "transportProperties: nu " << nu.value() << " m2/s, rho "
     << rhoFluid.value() << " kg/m3" << nl << endl;
+
+// Cell velocity after each pressure correction (PIMPLE keyword cellVelocity
+// in system/fvSolution):
+//   cellGradient  U = HbyA + rAU (Kc Us + eps g - c grad p), pimpleFoam's form
+//                 (default; stable on curved, non-orthogonal O-grids)
+//   faceFlux      U = reconstruct(eps_f phi)/eps: the superficial cell
+//                 velocity from the conservative face fluxes, so that the
+//                 drag at a cell where eps jumps (the bed's support and
+//                 surface) sees the flow that really passes through it; the
+//                 cell-gradient form averages the pressure jump over the
+//                 cell and gave 0.4 of the flux there (fluidisedBed)
+bool faceFluxVelocity = false;
+{
+    const dictionary& pimpleDict = mesh.solutionDict().subDict("PIMPLE");
+    const word cv(pimpleDict.getOrDefault<word>("cellVelocity", "cellGradient"));
+    if (cv == "faceFlux")
+    {
+        faceFluxVelocity = true;
+    }
+    else if (cv != "cellGradient")
+    {
+        FatalIOErrorInFunction(pimpleDict)
+            << "Keyword cellVelocity = " << cv << " in " << pimpleDict.name()
+            << " is not valid. Valid choices are (cellGradient faceFlux)"
+            << exit(FatalIOError);
+    }
+    Info<< "cell velocity: " << cv << endl;
+}

@@ -38,10 +38,19 @@
 
             p.relax();
 
-            // cell velocity from the cell gradient (as pimpleFoam does): the
-            // face-flux reconstruction of DPMFoam amplified errors on curved,
-            // non-orthogonal O-grids (tankFeeding) into a blow-up
-            U = HbyA + rAU*(Kc*Us + eps*g - pCoeffCell*fvc::grad(p));
+            if (faceFluxVelocity)
+            {
+                // superficial cell velocity from the new face fluxes
+                // (see createCoupling.H)
+                U = fvc::reconstruct(epsf*phi)/eps;
+            }
+            else
+            {
+                // cell velocity from the cell gradient (as pimpleFoam does):
+                // the face-flux reconstruction of DPMFoam amplified errors on
+                // curved, non-orthogonal O-grids (tankFeeding) into a blow-up
+                U = HbyA + rAU*(Kc*Us + eps*g - pCoeffCell*fvc::grad(p));
+            }
             U.correctBoundaryConditions();
         }
     }
