@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.join(os.environ.get("WETDEMFOAM_DIR", os.path.join(he
 from foamFields import read_table  # noqa: E402
 
 RHO_P = 7400.0
+NOISE = 0.03  # relative run-to-run noise of W (measured CV 0.02-0.07 over 6-9 samples)
 
 
 def beverloo(D, d, C=0.58, k=1.5, phi=0.6):
@@ -145,9 +146,14 @@ for d, wpeak in ((0.002, 0.15), (0.003, 0.20)):
         if len(W) > 2:
             k = int(np.argmax(W))
             interior = 0 < k < len(W) - 1
+            # the run-to-run noise of W: the steady stage's CV over sqrt(samples) is 1-3 %;
+            # a peak less than NOISE above both ends is not resolved
+            resolved = interior and W[k] > (1 + NOISE) * max(W[0], W[-1])
             report.append("4. *%g mm: the rate rises up to %g %% water, then falls.* W/W_ref: %s; maximum at %g %%. %s%s."
-                          % (d * 1e3, wpeak * 100, trend_text(d), 100 * w[k], verdict(interior and abs(w[k] - wpeak) < 1e-9),
-                             "" if abs(w[k] - wpeak) < 1e-9 else (" (a rise then a fall, peak elsewhere)" if interior else "")))
+                          % (d * 1e3, wpeak * 100, trend_text(d), 100 * w[k],
+                             verdict(resolved and abs(w[k] - wpeak) < 1e-9),
+                             "" if resolved else " (the maximum is less than %.0f %% above the ends: within the noise)"
+                             % (100 * NOISE)))
 for ws, rising in (((0.10, 0.20), True), ((0.30, 0.40), False)):
     for wv in ws:
         pts = sorted((r["diameter"], r["W_fixed_hole"], r["W_over_ref"]) for r in wet if abs(r["waterContent"] - wv) < 1e-9)
