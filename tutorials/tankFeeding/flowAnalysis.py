@@ -49,7 +49,10 @@ def arch_events(case, t_from, t_to, m_p_mean, w_mean, factor=10.0, window=0.1):
 
 
 def frame_at(case, t):
-    frames = read_pvd(os.path.join(case, "VTK", "particles.pvd"))
+    path = os.path.join(case, "VTK", "particles.pvd")
+    if not os.path.isfile(path):
+        return None
+    frames = read_pvd(path)
     if not frames:
         return None
     return min(frames, key=lambda f: abs(f[0] - t))

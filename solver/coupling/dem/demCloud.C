@@ -763,13 +763,6 @@ void Foam::wetDEM::demCloud::evolve()
 }
 
 
-Foam::scalar Foam::wetDEM::demCloud::writeIntervalSteps() const
-{
-    const Time& rt = mesh_.time();
-    return rt.controlDict().get<scalar>("writeInterval")/rt.deltaTValue();
-}
-
-
 void Foam::wetDEM::demCloud::writeDischarged() const
 {
     // every particle that left through an outlet, rewritten whole at each
@@ -804,11 +797,14 @@ void Foam::wetDEM::demCloud::write()
     checkLiquid();
     if (Pstream::master())
     {
-        const label k = std::lround(rt.value()/rt.deltaTValue());
-        const label every =
-            setup_.particleWriteEvery
-           *std::max(1L, std::lround(writeIntervalSteps()));
-        if (setup_.particleWriteEvery == 1 || k % every == 0)
+        // the index of this write time, counted in write intervals (not in
+        // fluid steps: with a fluid step that does not divide the write
+        // interval, a count in steps skipped nearly every frame)
+        const label k = std::lround
+        (
+            rt.value()/rt.controlDict().get<scalar>("writeInterval")
+        );
+        if (setup_.particleWriteEvery == 1 || k % setup_.particleWriteEvery == 0)
         {
             const fileName name("particles_" + rt.timeName() + ".vtp");
             system_.writeVTP(rt.path()/"VTK"/"particles"/name);

@@ -77,7 +77,6 @@ class demCloud
     void checkAccounting() const;
     void checkLiquid() const;
     label inserted() const;
-    scalar writeIntervalSteps() const;
     void restartIfPossible();
     void tagTracerLayers();
     void writeDischarged() const;
