@@ -28,6 +28,49 @@ namespace {
 constexpr int kBatch = 64;
 constexpr Index kPrefetch = 12;  // list pairs ahead
 
+// Shared by the batched and the one-pair loop (the same expressions, so both give the same bits).
+// The relative motion at the contact point and the pair's per-particle data; returns the lever
+// arms c_i, c_j from the centres to the contact point (the torque needs them).
+DEM_INLINE void setPairKinematics(ContactGeometry& g, const HotParticle& hi, const HotParticle& hj, Index i,
+                                  Index j, double dt, double& ci, double& cj) {
+    const double Ri = hi.r, Rj = hj.r;
+    ci = Ri - 0.5 * g.delta;
+    cj = Rj - 0.5 * g.delta;
+    g.vrel = hi.v - hj.v - (ci * hi.w + cj * hj.w).cross(g.n);
+    g.vn = g.vrel.dot(g.n);
+    g.vt = g.vrel - g.vn * g.n;
+    g.wrel = hi.w - hj.w;
+    g.Ri = Ri;
+    g.Rj = Rj;
+    g.invIi = hi.invI;
+    g.invIj = hj.invI;
+    g.dt = dt;
+    g.i = i;
+    g.j = j;
+    g.mi = hi.mat;
+    g.mj = hj.mat;
+}
+
+// A pair that no longer interacts: inactive, its history cleared.
+template <int H>
+DEM_INLINE void releasePair(std::uint8_t* act, double* hist, Index k) {
+    if (act[k]) {
+        act[k] = 0;
+        if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
+    }
+}
+
+// The pair's force and torque: on j at once, on i into its row's sums.
+DEM_INLINE void addPairForce(const ContactGeometry& g, const ContactForce& cf, double ci, double cj, Vec3& Fi,
+                             Vec3& Ti, Vec3& Fj, Vec3& Tj) {
+    const Vec3 fc = cf.fn * g.n + cf.ft;
+    const Vec3 nxt = g.n.cross(cf.ft);
+    Fi += fc;
+    Fj -= fc;
+    Ti += cf.mroll - ci * nxt;
+    Tj -= cf.mroll + cj * nxt;
+}
+
 struct PairBatch {
     alignas(64) double dx[kBatch], dy[kBatch], dz[kBatch], d2[kBatch], rs[kBatch], ms[kBatch], rr[kBatch];
     alignas(64) double nx[kBatch], ny[kBatch], nz[kBatch], delta[kBatch], reff[kBatch], meff[kBatch], a[kBatch],
@@ -97,13 +140,9 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             ContactGeometry g;
             g.delta = b.delta[m];
             if (!(g.delta > 0.0)) {  // d rounded up to R_i + R_j: not touching (as evaluate)
-                if (act[k]) {
-                    act[k] = 0;
-                    if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
-                }
+                releasePair<H>(act, hist, k);
                 continue;
             }
-            const double Ri = hi.r, Rj = hj.r;
             g.n = Vec3(b.nx[m], b.ny[m], b.nz[m]);
             g.Reff = b.reff[m];
             g.invMi = hi.invM;
@@ -111,33 +150,16 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             g.meff = b.meff[m];
             g.a = b.a[m];
             g.dampScale = b.ds[m];
-            const double ci = Ri - 0.5 * g.delta, cj = Rj - 0.5 * g.delta;
-            g.vrel = hi.v - hj.v - (ci * hi.w + cj * hj.w).cross(g.n);
-            g.vn = g.vrel.dot(g.n);
-            g.vt = g.vrel - g.vn * g.n;
-            g.wrel = hi.w - hj.w;
-            g.Ri = Ri;
-            g.Rj = Rj;
-            g.invIi = hi.invI;
-            g.invIj = hj.invI;
-            g.dt = dt;
-            g.i = i;
-            g.j = j;
-            g.mi = hi.mat;
-            g.mj = hj.mat;
+            double ci, cj;
+            setPairKinematics(g, hi, hj, i, j, dt, ci, cj);
             const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
             ContactForce cf;
             double fe;
             Law::evaluateTouching(g, c, hist + static_cast<std::ptrdiff_t>(k) * H, cf, fe);
             act[k] = 1;
-            const Vec3 fc = cf.fn * g.n + cf.ft;
-            const Vec3 nxt = g.n.cross(cf.ft);
-            Fi += fc;
-            F[j] -= fc;
-            Ti += cf.mroll - ci * nxt;
-            T[j] -= cf.mroll + cj * nxt;
+            addPairForce(g, cf, ci, cj, Fi, Ti, F[j], T[j]);
             ++ncl;
-            mr = std::max(mr, g.delta / std::min(Ri, Rj));
+            mr = std::max(mr, g.delta / std::min(hi.r, hj.r));
         }
         b.n = 0;
     };
@@ -292,10 +314,7 @@ void forcesKernel(System::State& s) {
                     const double rs = Ri + Rj;
                     if constexpr (!A::enabled) {
                         if (d2 >= rs * rs) {
-                            if (act[k]) {
-                                act[k] = 0;
-                                if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
-                            }
+                            releasePair<H>(act, hist, k);
                             continue;
                         }
                     }
@@ -312,42 +331,22 @@ void forcesKernel(System::State& s) {
                     g.invMj = hj.invM;
                     g.meff = d * rs * inv;
                     g.a = g.delta > 0.0 ? std::sqrt(g.Reff * g.delta) : 0.0;
-                    const double ci = Ri - 0.5 * g.delta, cj = Rj - 0.5 * g.delta;
-                    g.vrel = hi.v - hj.v - (ci * hi.w + cj * hj.w).cross(g.n);
-                    g.vn = g.vrel.dot(g.n);
-                    g.vt = g.vrel - g.vn * g.n;
-                    g.wrel = hi.w - hj.w;
-                    g.Ri = Ri;
-                    g.Rj = Rj;
-                    g.invIi = hi.invI;
-                    g.invIj = hj.invI;
-                    g.dt = dt;
-                    g.i = i;
-                    g.j = j;
-                    g.mi = hi.mat;
-                    g.mj = hj.mat;
+                    double ci, cj;
+                    setPairKinematics(g, hi, hj, i, j, dt, ci, cj);
                     g.user = user;
                     const PairCoeffs& c = C[mi + hj.mat];
                     ContactForce cf;
                     double fe;
                     const bool alive = Law::evaluate(g, c, hist + static_cast<std::ptrdiff_t>(k) * H, cf, fe);
                     if (!alive) {
-                        if (act[k]) {
-                            act[k] = 0;
-                            if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
-                        }
+                        releasePair<H>(act, hist, k);
                         continue;
                     }
                     act[k] = 1;
                     if constexpr (A::enabled) {
                         if (pairEv && A::pending(g, hist + static_cast<std::ptrdiff_t>(k) * H + HA)) pairEv->push_back(k);
                     }
-                    const Vec3 fc = cf.fn * g.n + cf.ft;
-                    const Vec3 nxt = g.n.cross(cf.ft);
-                    Fi += fc;
-                    F[j] -= fc;
-                    Ti += cf.mroll - ci * nxt;
-                    T[j] -= cf.mroll + cj * nxt;
+                    addPairForce(g, cf, ci, cj, Fi, Ti, F[j], T[j]);
                     if (g.delta > 0.0) {
                         ++nc;
                         maxRatio = std::max(maxRatio, g.delta / std::min(Ri, Rj));

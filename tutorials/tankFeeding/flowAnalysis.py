@@ -58,7 +58,7 @@ def frame_at(case, t):
     return min(frames, key=lambda f: abs(f[0] - t))
 
 
-def flow_pattern(frame_file, r_hole, r_wall_of_z, z_cone_top):
+def flow_pattern(frame_file, r_hole, r_wall_of_z):
     x = read_vtp_array(frame_file, "Points")
     v = read_vtp_array(frame_file, "velocity")
     rad = read_vtp_array(frame_file, "radius")

@@ -79,7 +79,6 @@ for r in rows:
 for r in rows:
     W0 = ref[r["diameter"]]["W_window"] if r["diameter"] in ref else float("nan")
     r["W_over_ref"] = r["W_window"] / W0 if W0 > 0 else float("nan")
-    D = 0.025 if geometry == "paper" else 12.5 * r["diameter"]
     r["W_fixed_hole"] = (r["W_window"] if geometry == "paper"
                          else r["W_over_ref"] * beverloo(0.025, r["diameter"]))
 
