@@ -13,6 +13,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bin"))
+import accuracyTable as at  # noqa: E402
+
 run_dir, out_dir = sys.argv[1:3]
 KNOBS = [  # knob, reference run, [(run, setting)]
     ("E", "E2.7e8", [("base", "2.7e6 Pa"), ("E2.7e7", "2.7e7 Pa"), ("E2.7e8", "2.7e8 Pa")]),
@@ -76,44 +79,19 @@ for knob, ref_name, settings in KNOBS:
                          blocked=r.get("blockage_time", -1) > 0))
 cols = ["knob", "setting", "run", "reference", "W", "cv", "err", "cv_err", "cpu_per_s", "clock_per_s",
         "us_per_pstep", "speedup", "steps_per_fluid", "blocked"]
-with open(os.path.join(out_dir, "table.csv"), "w") as f:
-    f.write(",".join(cols) + "\n")
-    for r in rows:
-        f.write(",".join(("%.5g" % r[c]) if isinstance(r[c], float) else str(r[c]) for c in cols) + "\n")
-lines = ["# tankFeeding: speed against accuracy", "",
-         "Scene: `Allrun -test` geometry, 6000 x 2 mm steel, variant submerged (capillary knob: variant paper, w 10 %),",
-         "gate at 0.3 s, end 0.75 s; one knob at a time, the others at the base setting (E 2.7e6, 0.2 t_R, ~9 DEM",
-         "steps per fluid step, 8 mm cells, divided kernel, Hertz + incremental tangential, lubrication on).",
-         "Error: |W/W_ref - 1| of the steady mass flow rate against the knob's reference (marked *); cost: CPU s",
-         "per simulated s (ExecutionTime; the machine was shared) and us per particle-step; speed-up: the",
-         "reference's CPU time over this run's.", "",
-         "| knob | setting | W [kg/s] | error | CV | CPU s / s | wall s / s | us / particle-step | speed-up vs ref | DEM steps / fluid step |",
-         "|---|---|---|---|---|---|---|---|---|---|"]
-for r in rows:
-    lines.append("| %s | %s%s | %.4f | %.1f %% | %.3f | %.0f | %.0f | %.2f | %.2f | %.1f |" % (
-        r["knob"], r["setting"], " *" if r["reference"] else "", r["W"], 100 * r["err"], r["cv"], r["cpu_per_s"],
-        r["clock_per_s"], r["us_per_pstep"], r["speedup"], r["steps_per_fluid"]))
-open(os.path.join(out_dir, "report.md"), "w").write("\n".join(lines) + "\n")
-print("\n".join(lines))
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit(0)
-fig, ax = plt.subplots(figsize=(7, 4.5))
-for knob, _, _ in KNOBS:
-    pts = [r for r in rows if r["knob"] == knob]
-    if not pts:
-        continue
-    ax.plot([r["cpu_per_s"] for r in pts], [100 * max(r["err"], 1e-3) for r in pts], "o-", label=knob)
-    for r in pts:
-        ax.annotate(r["setting"], (r["cpu_per_s"], 100 * max(r["err"], 1e-3)), fontsize=6)
-ax.set_xscale("log")
-ax.set_yscale("log")
-ax.set_xlabel("cost: CPU seconds per simulated second")
-ax.set_ylabel("error of the steady mass flow rate [%] (0 plotted as 0.001)")
-ax.set_title("tankFeeding: speed against accuracy (one knob at a time)", fontsize=9)
-ax.legend(fontsize=7)
-fig.tight_layout()
-fig.savefig(os.path.join(out_dir, "pareto.png"), dpi=80)
+at.write_csv(os.path.join(out_dir, "table.csv"), rows, cols)
+preamble = ["Scene: `Allrun -test` geometry, 6000 x 2 mm steel, variant submerged (capillary knob: variant paper, w 10 %),",
+            "gate at 0.3 s, end 0.75 s; one knob at a time, the others at the base setting (E 2.7e6, 0.2 t_R, ~9 DEM",
+            "steps per fluid step, 8 mm cells, divided kernel, Hertz + incremental tangential, lubrication on).",
+            "Error: |W/W_ref - 1| of the steady mass flow rate against the knob's reference (marked *); cost: CPU s",
+            "per simulated s (ExecutionTime; the machine was shared) and us per particle-step; speed-up: the",
+            "reference's CPU time over this run's."]
+header = ["knob", "setting", "W [kg/s]", "error", "CV", "CPU s / s", "wall s / s", "us / particle-step",
+          "speed-up vs ref", "DEM steps / fluid step"]
+at.write_report(os.path.join(out_dir, "report.md"), "tankFeeding: speed against accuracy", preamble, header,
+                [[r["knob"], r["setting"] + (" *" if r["reference"] else ""), "%.4f" % r["W"], "%.1f %%" % (100 * r["err"]),
+                  "%.3f" % r["cv"], "%.0f" % r["cpu_per_s"], "%.0f" % r["clock_per_s"], "%.2f" % r["us_per_pstep"],
+                  "%.2f" % r["speedup"], "%.1f" % r["steps_per_fluid"]] for r in rows])
+at.pareto(os.path.join(out_dir, "pareto.png"), rows, "cpu_per_s", "err",
+          "tankFeeding: speed against accuracy (one knob at a time)", "cost: CPU seconds per simulated second",
+          "error of the steady mass flow rate [%]", groups=[k for k, _, _ in KNOBS])
