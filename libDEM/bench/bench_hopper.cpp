@@ -5,7 +5,7 @@
 // discharge, the mass flow rate (and Beverloo's), and peak memory per particle.
 //
 //   bench_hopper [-n 20000] [-E 2.7e6] [-threads 1] [-settle 0.6] [-discharge 0.5] [-stl hopper.stl]
-//                [-vtk dir]
+//                [-vtk dir] [-static steps] [-skin m] [-save settled.chk] [-load settled.chk] [-final end.chk]
 #include "dem/system.hpp"
 #include "dem/walls/triangle_mesh.hpp"
 
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     long n = 20000;
     double E = 2.7e6, settle = 0.6, discharge = 0.5, skin = 0.4e-3;
     int threads = 1;
-    std::string stl, vtk, save, load;
+    std::string stl, vtk, save, load, final;
     long staticSteps = 2000;
     for (int a = 1; a + 1 < argc; a += 2) {
         const std::string k = argv[a];
@@ -55,9 +55,10 @@ int main(int argc, char** argv) {
         else if (k == "-vtk") vtk = argv[a + 1];
         else if (k == "-save") save = argv[a + 1];  // checkpoint after settling
         else if (k == "-load") load = argv[a + 1];  // start from a settled checkpoint
+        else if (k == "-final") final = argv[a + 1];  // checkpoint at the end (bitwise comparisons of builds)
         else if (k == "-static") staticSteps = std::atol(argv[a + 1]);
         else {
-            std::fprintf(stderr, "unknown option %s; valid: -n -E -threads -settle -discharge -stl -vtk\n", k.c_str());
+            std::fprintf(stderr, "unknown option %s; valid: -n -E -threads -settle -discharge -static -stl -vtk -skin -save -load -final\n", k.c_str());
             return 2;
         }
     }
@@ -159,6 +160,7 @@ int main(int argc, char** argv) {
     std::printf("discharge: %ld steps, %.3e particle-steps/s, %ld builds, %zu particles left, %zu out; mass flow %.4f kg/s "
                 "(Beverloo C=0.58 k=1.5 rho_b=0.6 rho: %.4f kg/s)\n",
                 dischargeSteps, rateDis, sys.neighbourBuilds() - buildsDis, sys.size(), sys.outletLog().size(), W, Wb);
+    if (!final.empty()) sys.writeCheckpoint(final);
     const double peak = peakRssMB();
     std::printf("memory: peak RSS %.1f MB, %.0f bytes per particle (peak - baseline %.1f MB)\n", peak,
                 (peak - baseRss) * 1024 * 1024 / double(n), baseRss);

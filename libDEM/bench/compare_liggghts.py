@@ -10,6 +10,9 @@ against Beverloo. Medians over --repeat runs, the two codes alternating.
 
 usage: compare_liggghts.py --bench build/libDEM/bench_hopper [--n 20000 80000] [--E 2.7e6 5e6]
                            [--threads 1 2] [--repeat 3] [--settle 0.4] [--static 2000] [--discharge 0.4]
+                           [--libdem-only]
+--libdem-only runs libDEM alone (the scaling of its cost per particle-step with N, e.g.
+--n 10000 20000 40000 80000 160000) and prints each N's cost relative to the first N's.
 """
 import argparse, math, os, re, statistics, subprocess, sys, tempfile
 
@@ -70,11 +73,27 @@ def main():
     ap.add_argument("--static", type=int, default=2000)
     ap.add_argument("--discharge", type=float, default=0.4)
     ap.add_argument("--skin", type=float, default=0.4e-3)
+    ap.add_argument("--libdem-only", action="store_true", help="run libDEM alone (scaling with N)")
     a = ap.parse_args()
     a.bench = os.path.abspath(a.bench)
     beverloo = 0.58 * 0.6 * 7400 * math.sqrt(9.81) * (0.016 - 1.5 * 0.002) ** 2.5
     print("%7s %8s %3s | %-22s | %-22s | %-13s | %-17s | %s" % ("N", "E", "thr", "static (libDEM/LIG)", "discharge (libDEM/LIG)",
           "ratio st/dis", "bytes/particle", "flow kg/s libDEM LIG (Beverloo %.3f)" % beverloo))
+    if a.libdem_only:
+        print("%7s %8s %3s | %-11s %-11s | %-22s | %s" % ("N", "E", "thr", "static", "discharge",
+              "ns/particle-step st/dis", "cost vs first N st/dis"))
+        first = {}
+        for n in a.n:
+            for E in a.E:
+                for th in a.threads:
+                    with tempfile.TemporaryDirectory() as work:
+                        L = [libdem(a, n, E, th, work) for _ in range(a.repeat)]
+                    st = statistics.median(r["static"] for r in L)
+                    di = statistics.median(r["discharge"] for r in L)
+                    f = first.setdefault((E, th), (st, di))
+                    print("%7d %8.3g %3d | %.3e %.3e | %8.1f / %8.1f | %5.2f / %5.2f" % (
+                        n, E, th, st, di, 1e9 / st, 1e9 / di, f[0] / st, f[1] / di), flush=True)
+        return
     for n in a.n:
         for E in a.E:
             with tempfile.TemporaryDirectory() as work:
