@@ -63,8 +63,14 @@ scalar Foam::wetDEM::KochHillDrag
     scalar d, scalar eps, scalar ur, scalar rho, scalar mu
 )
 {
-    // Benyahia, Syamlal & O'Brien (2006) form of Koch & Hill (2001):
-    // F = 3 pi mu d eps ur F_KH(phi, Re), Re = eps rho ur d / (2 mu)
+    // Koch & Hill (2001), J. Fluid Mech. 448:243, as fitted by Benyahia,
+    // Syamlal & O'Brien (2006), Powder Technol. 162:166: the normalised
+    // force F_KH(phi, Re) = F0 + F3 Re/2, Re = eps rho ur d/(2 mu), is the
+    // total fluid force on a sphere over the Stokes drag at the superficial
+    // slip eps ur (its dense limit 10 phi/eps^3 is Carman-Kozeny's bed);
+    // the drag of Model A excludes the mean pressure gradient's share
+    // (1 - eps), so F_d = eps F_total = 3 pi mu d eps^2 ur F_KH (Benyahia
+    // et al. 2006: beta_V = 18 mu eps^2 phi F_KH/d^2 per unit volume)
     const scalar phi = std::min(std::max(1 - eps, 0.0), 0.64);
     const scalar Re = eps*rho*ur*d/(2*mu);
     scalar F0;
@@ -80,7 +86,34 @@ scalar Foam::wetDEM::KochHillDrag
     }
     const scalar F3 = 0.0673 + 0.212*phi + 0.0232/std::pow(eps, 5);
     const scalar F = F0 + 0.5*F3*Re;
-    return 3*pi*mu*d*eps*F;
+    return 3*pi*mu*d*eps*eps*F;
+}
+
+
+scalar Foam::wetDEM::BeetstraDrag
+(
+    scalar d, scalar eps, scalar ur, scalar rho, scalar mu
+)
+{
+    // Beetstra, van der Hoef & Kuipers (2007), AIChE J. 53:489, eq. (9)
+    // for monodisperse arrays (lattice-Boltzmann fit, 0.1 <= phi <= 0.6,
+    // Re <= 1000): the drag (the force less the mean pressure gradient's
+    // share) over the Stokes drag at the superficial slip eps ur,
+    //   F = 10 phi/eps^2 + eps^2 (1 + 1.5 phi^1/2)
+    //     + 0.413 Re/(24 eps^2) (1/eps + 3 phi eps + 8.4 Re^-0.343)
+    //                           /(1 + 10^(3 phi) Re^-(1 + 4 phi)/2),
+    // Re = eps rho ur d/mu; F_d = 3 pi mu d eps ur F
+    const scalar phi = std::max(1 - eps, 0.0);
+    const scalar Re = eps*rho*ur*d/mu;
+    const scalar F0 = 10*phi/(eps*eps) + eps*eps*(1 + 1.5*std::sqrt(phi));
+    scalar F1 = 0;
+    if (Re > 1e-12)
+    {
+        F1 = 0.413*Re/(24*eps*eps)
+            *(1/eps + 3*phi*eps + 8.4*std::pow(Re, -0.343))
+            /(1 + std::pow(10.0, 3*phi)*std::pow(Re, -0.5*(1 + 4*phi)));
+    }
+    return 3*pi*mu*d*eps*(F0 + F1);
 }
 
 
@@ -90,12 +123,13 @@ Foam::wetDEM::dragLaw Foam::wetDEM::selectDragLaw(const word& name)
     if (name == "DiFelice") return &DiFeliceDrag;
     if (name == "Gidaspow") return &GidaspowDrag;
     if (name == "KochHill") return &KochHillDrag;
+    if (name == "Beetstra") return &BeetstraDrag;
     return nullptr;
 }
 
 
 const Foam::wordList& Foam::wetDEM::dragLawNames()
 {
-    static const wordList names({"SchillerNaumann", "DiFelice", "Gidaspow", "KochHill"});
+    static const wordList names({"SchillerNaumann", "DiFelice", "Gidaspow", "KochHill", "Beetstra"});
     return names;
 }

@@ -15,8 +15,14 @@ Description
         Re = eps rho ur d/mu, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2/2)
     Gidaspow         Gidaspow (1994): Ergun (1952) for eps < 0.8, Wen & Yu
         (1966) above; per unit volume beta_v, per particle beta_v V_p/(1-eps)
-    KochHill         Koch & Hill (2001), J. Fluid Mech. 448 / Benyahia et al.
-        (2006) fit; Re = eps rho ur d/mu, phi = 1 - eps
+    KochHill         Koch & Hill (2001), J. Fluid Mech. 448:243, Benyahia et
+        al. (2006) fit; Re = eps rho ur d/(2 mu), phi = 1 - eps
+    Beetstra         Beetstra, van der Hoef & Kuipers (2007), AIChE J.
+        53:489, eq. (9); Re = eps rho ur d/mu, phi = 1 - eps
+
+    In a packed bed at Re -> 0 (eps 0.4) Ergun gives 12.5, Beetstra 15.1
+    and Koch-Hill 15.0 times the Stokes drag 3 pi mu d ur: Beetstra and
+    Koch-Hill follow Carman-Kozeny (180 in place of Ergun's 150).
 
 \*---------------------------------------------------------------------------*/
 
@@ -41,6 +47,7 @@ scalar SchillerNaumannDrag(scalar d, scalar eps, scalar ur, scalar rho, scalar m
 scalar DiFeliceDrag(scalar d, scalar eps, scalar ur, scalar rho, scalar mu);
 scalar GidaspowDrag(scalar d, scalar eps, scalar ur, scalar rho, scalar mu);
 scalar KochHillDrag(scalar d, scalar eps, scalar ur, scalar rho, scalar mu);
+scalar BeetstraDrag(scalar d, scalar eps, scalar ur, scalar rho, scalar mu);
 
 //- The law for a keyword; nullptr if unknown (see dragLawNames)
 dragLaw selectDragLaw(const word& name);
