@@ -25,14 +25,15 @@ if (!modelA)
 }
 
 // Explicit forces as face fluxes: gravity (eps g) and the explicit part of
-// the momentum exchange (Kc Us)
+// the momentum exchange (Kc Us) and the particles' other forces on the
+// fluid (fParticles)
 surfaceScalarField phiForces
 (
     "phiForces",
-    fvc::flux(rAU*Kc*Us) + rAUf*epsf*(g & mesh.Sf())
+    fvc::flux(rAU*(Kc*Us + fParticles)) + rAUf*epsf*(g & mesh.Sf())
 );
 
 if (pimple.momentumPredictor())
 {
-    solve(UEqn == Kc*Us + eps*g - pCoeffCell*fvc::grad(p));
+    solve(UEqn == Kc*Us + fParticles + eps*g - pCoeffCell*fvc::grad(p));
 }

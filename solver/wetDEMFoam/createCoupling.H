@@ -80,6 +80,16 @@ volVectorField Us
 // Kinematic coefficient the fluid matrix sees [1/s]
 volScalarField Kc("Kc", K/rhoFluid);
 
+// Explicit force of the particles on the fluid besides the drag's
+// K (Us - U), per unit fluid mass [m/s2]: the virtual mass reaction
+// (particleCoupling::fluidForce); zero unless that force is on
+volVectorField fParticles
+(
+    IOobject("fParticles", runTime.timeName(), mesh),
+    mesh,
+    dimensionedVector(dimAcceleration, Zero)
+);
+
 autoPtr<wetDEM::momentumExchangeModel> momentumExchange;
 if (coupling.solveFluid() && !particleExchange)
 {

@@ -21,6 +21,11 @@ if (particleExchange)
     eps.oldTime();
     epsf = fvc::interpolate(eps);
     particleForces->setParticleForces(U, p, eps, K, Us, g.value());
+    if (!particleForces->fluidForce().empty())
+    {
+        fParticles.primitiveFieldRef() =
+            particleForces->fluidForce()/rhoFluid.value();
+    }
     particleForces->report(Info, runTime.deltaTValue());
     if (!particleForces->dragInstability().empty())
     {

@@ -49,7 +49,7 @@
                 // cell velocity from the cell gradient (as pimpleFoam does):
                 // the face-flux reconstruction of DPMFoam amplified errors on
                 // curved, non-orthogonal O-grids (tankFeeding) into a blow-up
-                U = HbyA + rAU*(Kc*Us + eps*g - pCoeffCell*fvc::grad(p));
+                U = HbyA + rAU*(Kc*Us + fParticles + eps*g - pCoeffCell*fvc::grad(p));
             }
             U.correctBoundaryConditions();
         }

@@ -132,6 +132,11 @@ int main(int argc, char *argv[])
             if (particleForces)
             {
                 particleForces->setParticleForces(U, p, eps, K, Us, g.value());
+                if (!particleForces->fluidForce().empty())
+                {
+                    fParticles.primitiveFieldRef() =
+                        particleForces->fluidForce()/rhoFluid.value();
+                }
                 Info<< "coupling: momentum balance fluid/particles, relative "
                     << particleForces->momentumImbalance() << endl;
                 const std::string unstable(particleForces->dragInstability());

@@ -87,6 +87,9 @@ Foam::wetDEM::particleCoupling::particleCoupling
     dragName_(dict.getOrDefault<word>("drag", "DiFelice")),
     drag_(selectDragLaw(dragName_)),
     pressureGradient_(true),
+    viscousStress_(false),
+    virtualMass_(false),
+    Cvm_(0.5),
     modelA_(modelA),
     rho_(rho),
     mu_(mu),
@@ -94,7 +97,11 @@ Foam::wetDEM::particleCoupling::particleCoupling
 {
     checkKeywords
     (
-        dict, {"type", "drag", "voidFraction", "smoothLength", "pressureGradient"}
+        dict,
+        {
+            "type", "drag", "voidFraction", "smoothLength", "pressureGradient",
+            "viscousStress", "virtualMass", "Cvm"
+        }
     );
     if (!drag_)
     {
@@ -118,14 +125,40 @@ Foam::wetDEM::particleCoupling::particleCoupling
     {
         smoothLength_ = getInRange(dict, "smoothLength", 0.1, 100);
     }
-    const word pg(dict.getOrDefault<word>("pressureGradient", "on"));
-    if (pg != "on" && pg != "off")
+    const auto onOff = [&dict](const word& key, const word& deflt)
+    {
+        const word v(dict.getOrDefault<word>(key, deflt));
+        if (v != "on" && v != "off")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Keyword " << key << " = " << v << " in " << dict.name()
+                << " is not valid. Valid choices are (on off)"
+                << exit(FatalIOError);
+        }
+        return v == "on";
+    };
+    pressureGradient_ = onOff("pressureGradient", "on");
+    viscousStress_ = onOff("viscousStress", "off");
+    virtualMass_ = onOff("virtualMass", "off");
+    if (viscousStress_ && !modelA_)
     {
         FatalIOErrorInFunction(dict)
-            << "Keyword pressureGradient = " << pg << " in " << dict.name()
-            << " is not valid. Valid choices are (on off)" << exit(FatalIOError);
+            << "Keyword viscousStress = on in " << dict.name() << " needs"
+            << " model A (constant/couplingProperties): in Model B the drag"
+            << " stands for the whole fluid force but buoyancy"
+            << exit(FatalIOError);
     }
-    pressureGradient_ = pg == "on";
+    if (virtualMass_)
+    {
+        const scalar half = 0.5;
+        Cvm_ = getInRange(dict, "Cvm", 0, 1, &half);
+    }
+    else if (dict.found("Cvm"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword Cvm in " << dict.name() << " is used only with"
+            << " virtualMass on" << exit(FatalIOError);
+    }
 
     // divided kernel: the 19 points of a cubic lattice of spacing 2/3 inside
     // the unit sphere, each standing for 1/19 of the volume
@@ -427,6 +460,34 @@ void Foam::wetDEM::particleCoupling::setParticleForces
     const label N = P.size();
 
     const volVectorField gradp(fvc::grad(p));
+    // the optional forces' cell fields, computed only when on
+    tmp<volVectorField> tDivTau, tDUDt;
+    if (viscousStress_)
+    {
+        // div(tau)/rho, tau/rho = nu (grad U + grad U^T - 2/3 div(U) I):
+        // nu laplacian(U) + div(nu dev2(grad(U)^T)), the fluid equation's
+        // viscous term without eps; the divergence of the second part as
+        // the surface integral of its linear face values (no scheme entry)
+        const scalar nu = mu_/rho_;
+        tDivTau = nu*
+        (
+            fvc::laplacian(U)
+          + fvc::div(mesh_.Sf() & fvc::interpolate(dev2(T(fvc::grad(U)))))
+        );
+    }
+    if (virtualMass_)
+    {
+        // DU/Dt = dU/dt + (U.grad)U, Euler in time
+        tDUDt = (U - U.oldTime())/mesh_.time().deltaT() + (U & fvc::grad(U));
+        fluidForce_.setSize(mesh_.nCells());
+        fluidForce_ = Zero;
+    }
+    std::unordered_map<dem::GlobalId, vector> velocity;
+    if (virtualMass_)
+    {
+        velocity.reserve(N);
+    }
+    const scalarField& Vc = mesh_.V();
     volVectorField Uk("Ukernel", U);
     volScalarField ek("epskernel", eps);
     mapWithKernel(Uk, ek);
@@ -466,7 +527,46 @@ void Foam::wetDEM::particleCoupling::setParticleForces
         {
             F -= rho_*Vp*g;         // buoyancy (Model B)
         }
+        if (viscousStress_)
+        {
+            F += Vp*rho_*atParticle(i, tDivTau().primitiveField());
+        }
+        if (virtualMass_)
+        {
+            // over the DEM time since the last call (the DEM sub-steps
+            // overshoot or fall short of the fluid step by a sub-step)
+            const auto it = lastVelocity_.find(P.id[i]);
+            const scalar dtDEM = sys.time() - lastDEMTime_;
+            const vector dudt = it == lastVelocity_.end() || dtDEM <= 0
+                ? vector::zero : (u - it->second)/dtDEM;
+            velocity[P.id[i]] = u;
+            const scalar mP = P.invMass[i] > 0 ? 1/P.invMass[i] : GREAT;
+            if (Cvm_*rho_*Vp/mP >= 0.5)
+            {
+                FatalErrorInFunction
+                    << "virtualMass with Cvm = " << Cvm_ << " (constant/"
+                    << "couplingProperties): particle id " << P.id[i]
+                    << " has Cvm rho/rho_p = " << Cvm_*rho_*Vp/mP << " >= 0.5;"
+                    << " the explicit virtual mass (one fluid step behind)"
+                    << " converges too slowly or diverges for particles this"
+                    << " light. Use a smaller Cvm or virtualMass off."
+                    << exit(FatalError);
+            }
+            const vector Fvm =
+                Cvm_*rho_*Vp*(atParticle(i, tDUDt().primitiveField()) - dudt);
+            F += Fvm;
+            for (label k = start_[i]; k < start_[i + 1]; ++k)
+            {
+                fluidForce_[cells_[k]] -= weights_[k]*Fvm/Vc[cells_[k]];
+            }
+        }
         sys.setExternalForce(i, dem::Vec3(F.x(), F.y(), F.z()));
+    }
+
+    if (virtualMass_)
+    {
+        lastVelocity_.swap(velocity);
+        lastDEMTime_ = sys.time();
     }
 
     // momentum the fluid gave through the exchange term, Model A convention
@@ -532,6 +632,17 @@ void Foam::wetDEM::particleCoupling::report(Ostream& os, scalar deltaT) const
         os  << " (length " << smoothLength_ << " diameters)";
     }
     os  << ", pressure gradient force " << (pressureGradient_ ? "on" : "off")
+        << ", viscous stress force " << (viscousStress_ ? "on" : "off")
+        << ", virtual mass ";
+    if (virtualMass_)
+    {
+        os  << "on (Cvm " << Cvm_ << ")";
+    }
+    else
+    {
+        os  << "off";
+    }
+    os
         << ", Model " << (modelA_ ? "A" : "B") << nl;
     if (P.size())
     {

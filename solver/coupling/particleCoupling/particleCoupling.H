@@ -22,6 +22,27 @@ Description
        same weights both ways the momentum the fluid loses through K equals
        the drag the particles gain, to round-off (reported every step).
 
+    Optional forces (each off by default; off, nothing of it is computed):
+      viscousStress  F = V_i (div tau)_i, tau = rho nu (grad U + grad U^T
+                 - 2/3 div(U) I) the fluid's viscous stress (sign: the force
+                 the surrounding fluid's stress would exert on the fluid the
+                 sphere displaces, as -V grad p is for the pressure; the
+                 momentum equation's term is +div(eps tau), so in a fully
+                 developed channel flow div tau = grad p and this force
+                 cancels the pressure gradient force: Zhou et al. 2010,
+                 Model A, where the fluid carries eps grad p and div(eps tau)
+                 and gets no reaction of either). Model A only.
+      virtualMass    F = Cvm rho V_i (DU/Dt - du_i/dt) (Cvm = 0.5 for a
+                 sphere), DU/Dt = dU/dt + (U.grad)U of the fluid at the
+                 particle, du_i/dt the particle's acceleration over the last
+                 coupling interval (the DEM time between the last two calls;
+                 explicit, one step behind: the error is
+                 multiplied by -Cvm rho/rho_p each step, so from rest the
+                 acceleration converges to (rho_p - rho) g/(rho_p + Cvm rho);
+                 refused for Cvm rho/rho_p >= 0.5). Its reaction -F goes to
+                 the fluid as an explicit force per volume (fluidForce()),
+                 mapped with the kernel weights.
+
     p is the kinematic pressure including the hydrostatic part (see
     wetDEMFoam.C), so in Model A the term -V rho grad(p) is the particle's
     buoyancy plus the dynamic pressure force, and no separate buoyancy is
@@ -43,10 +64,13 @@ Usage
     momentumExchange
     {
         type            particles;
-        drag            SchillerNaumann; // SchillerNaumann | DiFelice | Gidaspow | KochHill
+        drag            SchillerNaumann; // SchillerNaumann | DiFelice | Gidaspow | KochHill | Beetstra
         voidFraction    centre;          // centre | divided | smoothed
         smoothLength    3;               // smoothed: in particle diameters
         pressureGradient on;             // on | off (Model A)
+        viscousStress   off;             // on | off (Model A)
+        virtualMass     off;             // on | off
+        Cvm             0.5;             // virtualMass: coefficient [0, 1]
     }
     \endverbatim
 
@@ -85,6 +109,9 @@ private:
     word dragName_;
     dragLaw drag_;
     bool pressureGradient_;
+    bool viscousStress_;
+    bool virtualMass_;
+    scalar Cvm_;
     const bool modelA_;
     const scalar rho_, mu_, epsMin_;
 
@@ -94,6 +121,14 @@ private:
     std::vector<label> start_, cells_;
     std::vector<scalar> weights_;
     std::vector<scalar> beta_;
+    //- virtualMass: each particle's velocity at the last
+    //  setParticleForces, by global id
+    std::unordered_map<dem::GlobalId, vector> lastVelocity_;
+    //- virtualMass: the DEM time of that call
+    scalar lastDEMTime_ = 0;
+    //- virtualMass: the reaction on the fluid [N/m3] (empty when off)
+    vectorField fluidForce_;
+
     //- Unit-sphere sub-points of the divided kernel
     std::vector<dem::Vec3> stencil_;
     //- Largest distance of a sub-point from the centre, in radii
@@ -181,6 +216,9 @@ public:
     //  deltaT > 2 tau.
     std::string dragInstability() const;
     label flooredCells() const { return floored_; }
+    //- The explicit force per volume on the fluid besides the drag
+    //  (the virtual mass reaction) [N/m3]; empty when no force has one
+    const vectorField& fluidForce() const { return fluidForce_; }
     scalar momentumImbalance() const { return lastImbalance_; }
     costSplit& cost() { return cost_; }
 };
