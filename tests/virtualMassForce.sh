@@ -71,8 +71,8 @@ base="$work/base"
 cp -r "$top/tutorials/settlingSphere" "$base"
 rm -rf "$base/run" "$base"/log.* "$base/0"
 ( cd "$base" && cp -r 0.orig 0 && blockMesh > log.blockMesh 2>&1 )
-check CvmRange   "sed -i 's/^\( *\)pressureGradient on;.*/&\n\1virtualMass on; Cvm 1.5;/' $CP" 'couplingProperties' 'Cvm'
-check CvmUnused  "sed -i 's/^\( *\)pressureGradient on;.*/&\n\1Cvm 0.5;/' $CP" 'couplingProperties' 'Cvm' 'virtualMass on'
+check vmCoeffRange  "sed -i 's/^\( *\)pressureGradient on;.*/&\n\1virtualMass on; Cvm 1.5;/' $CP" 'Keyword Cvm = 1.5' 'couplingProperties'
+check vmCoeffUnused "sed -i 's/^\( *\)pressureGradient on;.*/&\n\1Cvm 0.5;/' $CP" 'couplingProperties' 'Cvm' 'virtualMass on'
 check vmKeyword  "sed -i 's/^\( *\)pressureGradient on;.*/&\n\1virtualMass yes;/' $CP" 'virtualMass = yes' 'Valid choices are \(on off\)'
 
 echo "virtualMassForce: $fails failed"
