@@ -28,7 +28,7 @@ target_include_directories(dem PUBLIC
 target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # -fno-math-errno: sqrt compiles to the bare instruction (no errno branch); results unchanged.
 # -ffp-contract=off: no fused multiply-add contraction, so the bits do not depend on how the
-# compiler shaped a loop (the batched dry pair loop and the one-pair wet loop give the same bits;
+# compiler shaped a loop (the dry and the wet law's pair loop give the same bits without liquid;
 # test WetContact.WetLawWithoutLiquidGivesTheDryBits), nor on LIBDEM_MARCH.
 # LIBDEM_MARCH: the instruction set; default the build machine's (AVX-512 here).
 # -DLIBDEM_MARCH=x86-64-v2 builds a binary that runs on any x86-64 of the last decade.

@@ -1,11 +1,21 @@
 // Benchmark: the hopper of bench_hopper (2 mm spheres, conical triangulated hopper, gate),
 // dry and wet (adhesion liquidBridge, films from a water content on the volume basis), for each
-// capillary model. Each case packs, settles on the closed gate, then times the static bed
-// (3 chunks, median) and the discharge (3 chunks, median). Prints particle-steps/s per case and
-// the ratio to dry.
+// capillary model. Every case is built, packed and settled on the closed gate first; then the
+// static bed is timed in chunks of -static steps, the cases taking turns (round r times chunk r
+// of every case), -repeats rounds; the gates open and the discharge is timed the same way
+// (-repeats chunks of -discharge/-repeats s each). Alternating the cases in one run exposes them
+// to the same load of a shared machine. Prints particle-steps/s per case (median of the rounds)
+// and the ratio dry/case, i.e. the cost of the case per particle-step relative to dry.
 //
 //   bench_wet_hopper [-n 4000] [-threads 1] [-settle 0.25] [-static 600] [-discharge 0.09]
-//                    [-models dry,willett,toroidal,rabinovich] [-w 0.1,0.3]
+//                    [-repeats 3] [-models dry,wetOff,willett,toroidal,rabinovich] [-w 0.1,0.3]
+//                    [-save PREFIX]
+//
+// Models: dry (adhesion none), wetOff (the liquid-bridge law with no liquid: the wet slot
+// compiled in and switched off; its results equal dry's bitwise, test
+// WetContact.WetSlotSwitchedOffGivesTheDryBitsInAHopper), willett, willettAccurate, toroidal,
+// rabinovich. -save PREFIX writes each case's final state to PREFIX_<model>_<w>.ck (a bitwise
+// check of an optimisation: cmp the files of two builds).
 //
 // w = 0.3 by volume is beyond the default pendular limit (saturation 0.45 > 0.3 at porosity
 // 0.4, doc/liquid_bridges.md section 6); this benchmark raises the limit to 0.5 explicitly.
@@ -17,6 +27,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,6 +37,13 @@ using namespace dem;
 
 namespace {
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+// CPU time of the process [s]: on a shared machine the wall time of a chunk includes the time the
+// scheduler gave to other jobs; the CPU time does not (cache and memory contention remain).
+double cpuNow() {
+    timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
 std::vector<std::string> split(const std::string& s) {
     std::vector<std::string> out;
     std::stringstream ss(s);
@@ -32,33 +51,41 @@ std::vector<std::string> split(const std::string& s) {
     while (std::getline(ss, t, ',')) out.push_back(t);
     return out;
 }
-double median3(std::vector<double> v) {
+double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-struct Result {
-    double staticRate, dischargeRate;
-    long bridges;
-    double balanceErr;
+struct Case {
+    std::string model;
+    double w = 0.0;
+    std::unique_ptr<System> sys;
+    int gate = -1;
+    double total0 = 0.0;
+    std::vector<double> staticRates, dischargeRates;        // particle-steps per wall second
+    std::vector<double> staticCpuRates, dischargeCpuRates;  // ... per CPU second
+    long bridges = 0, wallBridges = 0;
 };
 
-Result run(long n, int threads, double settle, long staticSteps, double discharge, const std::string& model, double w) {
+// Builds the scene, packs and settles it on the closed gate.
+void build(Case& c, long n, int threads, double settle) {
     const double E = 2.7e6, d = 2e-3;
     SystemConfig cfg;
     cfg.threads = threads;
     cfg.skin = 0.4e-3;
     cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);
     cfg.log = [](const std::string&) {};
-    if (model != "dry") {
+    if (c.model != "dry") {
         cfg.model.adhesion = "liquidBridge";
-        cfg.wet.capillary = model;
+        cfg.wet.capillary = c.model == "wetOff" ? "willett" : c.model;
         cfg.wet.surfaceTension = 0.06;
-        cfg.wet.waterContent = w;
+        cfg.wet.waterContent = c.w;
         if (std::getenv("BENCH_NO_WALL_BRIDGES")) cfg.wet.wallBridges = false;
         cfg.wet.pendular.max_saturation = 0.5;  // w = 0.3 is funicular by the default limit (see header)
     }
-    System sys(cfg);
+    c.sys = std::make_unique<System>(cfg);
+    System& sys = *c.sys;
     const int steel = sys.materials().add({"steel", E, 0.3, 7400});
     const int wallMat = sys.materials().add({"wall", E, 0.3, 7400});
     PairProperties pp;
@@ -75,7 +102,7 @@ Result run(long n, int threads, double settle, long staticSteps, double discharg
     hg.zOrifice = 0.0;
     const TriangleMesh mesh = makeConicalHopperMesh(hg);
     sys.walls().addTriangleMesh(mesh.vertices, mesh.triangles, wallMat, "hopper");
-    const int gate = sys.walls().addDisc(Vec3(0, 0, 0), Vec3::UnitZ(), 0.0, 0.012, wallMat, "gate");
+    c.gate = sys.walls().addDisc(Vec3(0, 0, 0), Vec3::UnitZ(), 0.0, 0.012, wallMat, "gate");
     sys.addOutlet(Region::box(Vec3(-1, -1, -1), Vec3(1, 1, -0.03)), "below");
     InsertionSpec ins;
     ins.region = Region::cylinder(Vec3(0, 0, hg.coneHeight()), Vec3::UnitZ(), hg.cylinderRadius - 0.5e-3, columnHeight);
@@ -85,49 +112,27 @@ Result run(long n, int threads, double settle, long staticSteps, double discharg
     ins.maxAttempts = 2000;
     sys.addInserter(ins);
     sys.setup();
-    const double total0 = sys.liquidBalance().total();
-    if (std::getenv("BENCH_TRACE_BALANCE")) {  // debugging aid: first step where the balance moves
-        double prev = total0;
-        for (long k = 0; k < static_cast<long>(settle / sys.dt()); ++k) {
-            sys.step(1);
-            const WetDiagnostics wd = sys.wetDiagnostics();
-            if (std::abs(wd.liquid.total() - prev) > 1e-14 * total0) {
-                std::printf("step %ld: balance %+.3e (wall bridges %ld, bridges %ld)\n", sys.stepCount(),
-                            (wd.liquid.total() - prev) / total0, wd.wallBridges, wd.bridges);
-                prev = wd.liquid.total();
-            }
-        }
-    } else
+    c.total0 = sys.liquidBalance().total();
     sys.step(static_cast<long>(settle / sys.dt()));
-    Result r{};
-    std::vector<double> rates;
-    for (int k = 0; k < 3; ++k) {
-        const double t0 = now();
-        sys.step(staticSteps);
-        rates.push_back(sys.size() * double(staticSteps) / (now() - t0));
-    }
-    r.staticRate = median3(rates);
-    r.bridges = sys.wetDiagnostics().bridges;
-    sys.setWallActive(gate, false);
-    rates.clear();
-    const long chunk = static_cast<long>(discharge / 3 / sys.dt());
-    for (int k = 0; k < 3; ++k) {
-        const double ps = double(sys.size()) * chunk;
-        const double t0 = now();
-        sys.step(chunk);
-        rates.push_back(ps / (now() - t0));
-    }
-    r.dischargeRate = median3(rates);
-    r.balanceErr = total0 > 0 ? std::abs(sys.liquidBalance().total() - total0) / total0 : 0.0;
-    return r;
+}
+
+// Steps a chunk; appends its particle-steps per wall second and per CPU second.
+void timedChunk(System& sys, long steps, std::vector<double>& wall, std::vector<double>& cpu) {
+    const double ps = double(sys.size()) * double(steps);
+    const double t0 = now(), c0 = cpuNow();
+    sys.step(steps);
+    const double c1 = cpuNow(), t1 = now();
+    wall.push_back(ps / (t1 - t0));
+    cpu.push_back(ps / (c1 - c0));
 }
 }  // namespace
 
 int main(int argc, char** argv) {
     long n = 4000, staticSteps = 600;
-    int threads = 1;
+    int threads = 1, repeats = 3;
     double settle = 0.25, discharge = 0.09;
-    std::vector<std::string> models = {"dry", "willett", "toroidal", "rabinovich"};
+    std::string save;
+    std::vector<std::string> models = {"dry", "wetOff", "willett", "toroidal", "rabinovich"};
     std::vector<double> ws = {0.1, 0.3};
     for (int a = 1; a + 1 < argc; a += 2) {
         const std::string k = argv[a];
@@ -136,30 +141,72 @@ int main(int argc, char** argv) {
         else if (k == "-settle") settle = std::atof(argv[a + 1]);
         else if (k == "-static") staticSteps = std::atol(argv[a + 1]);
         else if (k == "-discharge") discharge = std::atof(argv[a + 1]);
+        else if (k == "-repeats") repeats = std::atoi(argv[a + 1]);
+        else if (k == "-save") save = argv[a + 1];
         else if (k == "-models") models = split(argv[a + 1]);
         else if (k == "-w") {
             ws.clear();
             for (const std::string& s : split(argv[a + 1])) ws.push_back(std::atof(s.c_str()));
         } else {
-            std::fprintf(stderr, "unknown option %s; valid: -n -threads -settle -static -discharge -models -w\n", k.c_str());
+            std::fprintf(stderr,
+                         "unknown option %s; valid: -n -threads -settle -static -discharge -repeats -models -w -save\n",
+                         k.c_str());
             return 2;
         }
     }
-    double dryStatic = 0, dryDis = 0;
+    if (repeats < 1) {
+        std::fprintf(stderr, "-repeats must be >= 1\n");
+        return 2;
+    }
+    std::vector<Case> cases;
     for (const std::string& m : models) {
-        for (double w : ws) {
-            if (m == "dry" && w != ws.front()) continue;
-            const Result r = run(n, threads, settle, staticSteps, discharge, m, w);
-            if (m == "dry") {
-                dryStatic = r.staticRate;
-                dryDis = r.dischargeRate;
-            }
-            std::printf("RESULT wet_hopper N=%ld threads=%d model=%s w=%.2f static=%.4e (dry/this %.2f) discharge=%.4e "
-                        "(dry/this %.2f) bridges=%ld liquid_balance_err=%.1e\n",
-                        n, threads, m.c_str(), m == "dry" ? 0.0 : w, r.staticRate,
-                        dryStatic > 0 ? dryStatic / r.staticRate : 0.0, r.dischargeRate,
-                        dryDis > 0 ? dryDis / r.dischargeRate : 0.0, r.bridges, r.balanceErr);
-            std::fflush(stdout);
+        if (m == "dry" || m == "wetOff") {
+            cases.push_back(Case{m, 0.0, nullptr});
+            continue;
+        }
+        for (double w : ws) cases.push_back(Case{m, w, nullptr});
+    }
+    for (Case& c : cases) {
+        build(c, n, threads, settle);
+        std::printf("settled %s w=%.2f: %zu particles, %ld steps\n", c.model.c_str(), c.w, c.sys->size(), c.sys->stepCount());
+        std::fflush(stdout);
+    }
+    for (int r = 0; r < repeats; ++r)
+        for (Case& c : cases) timedChunk(*c.sys, staticSteps, c.staticRates, c.staticCpuRates);
+    for (Case& c : cases) {
+        const WetDiagnostics wd = c.sys->wetDiagnostics();
+        c.bridges = wd.bridges;
+        c.wallBridges = wd.wallBridges;
+        c.sys->setWallActive(c.gate, false);
+    }
+    const long chunk = static_cast<long>(discharge / repeats / cases.front().sys->dt());
+    for (int r = 0; r < repeats; ++r)
+        for (Case& c : cases) timedChunk(*c.sys, chunk, c.dischargeRates, c.dischargeCpuRates);
+    double dry[4] = {0, 0, 0, 0};
+    for (const Case& c : cases)
+        if (c.model == "dry") {
+            dry[0] = median(c.staticRates);
+            dry[1] = median(c.dischargeRates);
+            dry[2] = median(c.staticCpuRates);
+            dry[3] = median(c.dischargeCpuRates);
+        }
+    std::printf("# %d rounds of %ld static steps and %ld discharge steps per case, alternating; medians; "
+                "rates in particle-steps per wall second and per CPU second, ratio dry/this\n",
+                repeats, staticSteps, chunk);
+    for (const Case& c : cases) {
+        const double r[4] = {median(c.staticRates), median(c.dischargeRates), median(c.staticCpuRates),
+                             median(c.dischargeCpuRates)};
+        auto ratio = [&](int k) { return dry[k] > 0 ? dry[k] / r[k] : 0.0; };
+        const double err = c.total0 > 0 ? std::abs(c.sys->liquidBalance().total() - c.total0) / c.total0 : 0.0;
+        std::printf("RESULT wet_hopper N=%ld threads=%d model=%s w=%.2f static=%.4e (dry/this %.2f) discharge=%.4e "
+                    "(dry/this %.2f) cpu: static=%.4e (dry/this %.2f) discharge=%.4e (dry/this %.2f) bridges=%ld "
+                    "wall_bridges=%ld liquid_balance_err=%.1e\n",
+                    n, threads, c.model.c_str(), c.w, r[0], ratio(0), r[1], ratio(1), r[2], ratio(2), r[3], ratio(3),
+                    c.bridges, c.wallBridges, err);
+        if (!save.empty()) {
+            char name[64];
+            std::snprintf(name, sizeof name, "_%s_%.2f.ck", c.model.c_str(), c.w);
+            c.sys->writeCheckpoint(save + name);
         }
     }
     return 0;

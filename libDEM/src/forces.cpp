@@ -18,17 +18,18 @@ namespace dem {
 
 namespace {
 
-// The dry particle-particle loop in batches: pass 1 scans the list rows and collects the
+// The particle-particle loop in batches: pass 1 scans the list rows and collects the
 // touching pairs (clearing the history of pairs that separated), pass 2 computes the square
 // roots and the division of up to kBatch contacts in one vectorisable loop (the dependent chain
 // sqrt(d^2) -> 1/(d rs msum) -> sqrt(R* delta) -> sqrt(m* a) of one contact no longer stalls the
 // loop), pass 3 evaluates the slots contact by contact in list order. Every quantity is computed
-// by the same expression as in the one-pair loop, and forces are accumulated in the same order
-// (F[j] at once, F[i] at the end of its row), so the results are bitwise the same.
+// by the same expression as in the one-pair loop it replaced (Law::evaluate per pair), and forces
+// are accumulated in the same order (F[j] at once, F[i] at the end of its row), so the results
+// are bitwise the same.
 constexpr int kBatch = 64;
 constexpr Index kPrefetch = 12;  // list pairs ahead
 
-// Shared by the batched and the one-pair loop (the same expressions, so both give the same bits).
+// Shared by the pair loop's touching and bridged branches.
 // The relative motion at the contact point and the pair's per-particle data; returns the lever
 // arms c_i, c_j from the centres to the contact point (the torque needs them).
 DEM_INLINE void setPairKinematics(ContactGeometry& g, const HotParticle& hi, const HotParticle& hj, Index i,
@@ -100,11 +101,19 @@ DEM_INLINE void rotateHistoryBatch(PairBatch& b, int n) {
     }
 }
 
+// Wet laws (an adhesion slot with state, liquid bridges): pass 1 also keeps the pairs that are
+// not touching but hold a bridge (adhesion history > 0: the slot's apply() adds its force), pass 3
+// evaluates them as Law::evaluate does, and every alive contact the slot marks pending (formation,
+// rupture) is listed in pairEv for the serial pass. The one-pair loop this replaced did the same
+// per pair; results are bitwise the same (bench_wet_hopper -save, every model).
 template <class Law>
-void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRatio) {
+void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRatio,
+                     [[maybe_unused]] const void* user, [[maybe_unused]] std::vector<Index>* pairEv) {
     using NL = typename Law::Normal;
+    using A = typename Law::Adhesion;
     constexpr int H = Law::historySize;
     constexpr bool rotT = Law::Tangential::rotatesHistory;  // its history is h[0..2]
+    [[maybe_unused]] constexpr int HA = Law::historyT + Law::historyR;  // adhesion part of the history
     Particles& p = s.p;
     const Index N = static_cast<Index>(p.size());
     const double dt = s.dt;
@@ -162,6 +171,30 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             const HotParticle& hj = HP[j];
             ContactGeometry g;
             g.delta = b.delta[m];
+            if constexpr (A::enabled) {
+                if (!(g.delta > 0.0)) {  // a bridge beyond contact (or d rounded up to R_i + R_j)
+                    g.n = Vec3(b.nx[m], b.ny[m], b.nz[m]);
+                    g.Reff = b.reff[m];
+                    g.invMi = hi.invM;
+                    g.invMj = hj.invM;
+                    g.meff = b.meff[m];
+                    g.a = 0.0;
+                    double ci, cj;
+                    setPairKinematics(g, hi, hj, i, j, dt, ci, cj);
+                    g.user = user;
+                    const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
+                    ContactForce cf;
+                    double* h = hist + static_cast<std::ptrdiff_t>(k) * H;
+                    if (!A::apply(g, c, h + HA, cf)) {  // as Law::evaluate without contact
+                        releasePair<H>(act, hist, k);
+                        continue;
+                    }
+                    act[k] = 1;
+                    if (pairEv && A::pending(g, h + HA)) pairEv->push_back(k);
+                    addPairForce(g, cf, ci, cj, Fi, Ti, F[j], T[j]);
+                    continue;
+                }
+            }
             if (!(g.delta > 0.0)) {  // d rounded up to R_i + R_j: not touching (as evaluate)
                 releasePair<H>(act, hist, k);
                 continue;
@@ -175,6 +208,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             g.dampScale = b.ds[m];
             double ci, cj;
             setPairKinematics(g, hi, hj, i, j, dt, ci, cj);
+            if constexpr (A::enabled) g.user = user;
             const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
             ContactForce cf;
             double fe;
@@ -186,6 +220,9 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             }
             Law::template evaluateTouching<rotT>(g, c, h, cf, fe);
             act[k] = 1;
+            if constexpr (A::enabled) {
+                if (pairEv && A::pending(g, hist + static_cast<std::ptrdiff_t>(k) * H + HA)) pairEv->push_back(k);
+            }
             addPairForce(g, cf, ci, cj, Fi, Ti, F[j], T[j]);
             ++ncl;
             mr = std::max(mr, g.delta / std::min(hi.r, hj.r));
@@ -221,6 +258,10 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             // branch-free append (touching or not is a coin flip in a dense bed: the branch was
             // mispredicted often); a pair is kept when touching and not both fixed
             const bool touch = d2 < rs * rs;
+            // wet: a listed pair with a bridge interacts without contact (only an active pair can
+            // hold one: the history is read for those only)
+            bool keep = touch;
+            if constexpr (A::enabled) keep = touch || (act[k] && hist[static_cast<std::size_t>(k) * H + HA] > 0.0);
             const int m = b.n;
             b.dx[m] = dx.x();
             b.dy[m] = dx.y();
@@ -237,8 +278,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 b.hy[m] = hist[k * H + 1];
                 b.hz[m] = hist[k * H + 2];
             }
-            b.n += touch & (msum != 0.0);
-            if (!touch & (act[k] != 0)) {  // separated: the history is dropped
+            b.n += keep & (msum != 0.0);
+            if (!keep & (act[k] != 0)) {  // separated (and no bridge): the history is dropped
                 act[k] = 0;
                 if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
             }
@@ -273,11 +314,6 @@ void forcesKernel(System::State& s) {
     const int* MAT = p.material.data();
     if (!s.hotFresh) refreshHot(s);
     s.hotFresh = false;
-    const HotParticle* HP = s.hot.data();
-    const Index* start = s.start.data();
-    const Index* nbr = s.nbr.data();
-    double* hist = s.hist.data();
-    std::uint8_t* act = s.active.data();
     const Index nNear = static_cast<Index>(s.wallNear.size());
     double maxRatio = 0.0;
     long nc = 0, nw = 0;
@@ -328,69 +364,7 @@ void forcesKernel(System::State& s) {
         }
 
         // particle-particle
-        if constexpr (!A::enabled) {
-            pairLoopBatched<Law>(s, F, T, nc, maxRatio);
-        } else {
-    #pragma omp for schedule(static)
-            for (Index i = 0; i < N; ++i) {
-                const Index kb = start[i], ke = start[i + 1];
-                if (kb == ke) continue;
-                const HotParticle& hi = HP[i];
-                const Vec3 xi = hi.x;
-                const double Ri = hi.r;
-                const int mi = hi.mat * nMat;
-                Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
-                for (Index k = kb; k < ke; ++k) {
-                    const Index j = nbr[k];
-                    const HotParticle& hj = HP[j];
-                    const Vec3 dx = xi - hj.x;
-                    const double d2 = dx.squaredNorm();
-                    const double Rj = hj.r;
-                    const double rs = Ri + Rj;
-                    if constexpr (!A::enabled) {
-                        if (d2 >= rs * rs) {
-                            releasePair<H>(act, hist, k);
-                            continue;
-                        }
-                    }
-                    const double msum = hi.invM + hj.invM;
-                    if (msum == 0.0) continue;  // two fixed particles
-                    const double d = std::sqrt(d2);
-                    // one division for 1/d, R* = R_i R_j / (R_i + R_j) and m* = 1/(1/m_i + 1/m_j)
-                    const double inv = 1.0 / (d * rs * msum);
-                    ContactGeometry g;
-                    g.n = dx * (rs * msum * inv);
-                    g.delta = rs - d;
-                    g.Reff = Ri * Rj * d * msum * inv;
-                    g.invMi = hi.invM;
-                    g.invMj = hj.invM;
-                    g.meff = d * rs * inv;
-                    g.a = g.delta > 0.0 ? std::sqrt(g.Reff * g.delta) : 0.0;
-                    double ci, cj;
-                    setPairKinematics(g, hi, hj, i, j, dt, ci, cj);
-                    g.user = user;
-                    const PairCoeffs& c = C[mi + hj.mat];
-                    ContactForce cf;
-                    double fe;
-                    const bool alive = Law::evaluate(g, c, hist + static_cast<std::ptrdiff_t>(k) * H, cf, fe);
-                    if (!alive) {
-                        releasePair<H>(act, hist, k);
-                        continue;
-                    }
-                    act[k] = 1;
-                    if constexpr (A::enabled) {
-                        if (pairEv && A::pending(g, hist + static_cast<std::ptrdiff_t>(k) * H + HA)) pairEv->push_back(k);
-                    }
-                    addPairForce(g, cf, ci, cj, Fi, Ti, F[j], T[j]);
-                    if (g.delta > 0.0) {
-                        ++nc;
-                        maxRatio = std::max(maxRatio, g.delta / std::min(Ri, Rj));
-                    }
-                }
-                F[i] += Fi;
-                T[i] += Ti;
-            }
-        }
+        pairLoopBatched<Law>(s, F, T, nc, maxRatio, user, pairEv);
 
         // particle-wall: the wall is body j with infinite radius and mass
         std::vector<WallContactPoint>& buf = s.qBuf[t];
@@ -398,19 +372,20 @@ void forcesKernel(System::State& s) {
         for (Index q = 0; q < nNear; ++q) {
             const Index i = s.wallNear[q];
             const double Ri = R[i];
-            if (s.wallClear[q] > skipBound) {
-                bool bridged = false;  // a wall bridge keeps the particle queried
-                if constexpr (A::enabled) {
-                    for (int m = 0; m < s.wallCount[q]; ++m)
-                        bridged |= s.wallHist[(static_cast<std::size_t>(q) * MW + m) * H + HA] > 0.0;
-                }
-                if (!bridged) {
-                    s.wallCount[q] = 0;  // cannot touch yet: no query
-                    continue;
-                }
+            bool bridged = false;  // a wall bridge keeps the particle queried
+            if constexpr (A::enabled) {
+                for (int m = 0; m < s.wallCount[q]; ++m)
+                    bridged |= s.wallHist[(static_cast<std::size_t>(q) * MW + m) * H + HA] > 0.0;
+            }
+            if (s.wallClear[q] > skipBound && !bridged) {
+                s.wallCount[q] = 0;  // cannot touch yet: no query
+                continue;
             }
             buf.clear();
-            s.walls.query(X[i], Ri, s.wallRange[MAT[i]], buf);
+            // the reach beyond contact is needed for a particle's wall bridges only: without one, a
+            // point beyond contact neither forms a bridge (that needs contact) nor keeps a history
+            // (a query within R finds every contact; the cost of a query grows with its reach)
+            s.walls.query(X[i], Ri, bridged ? s.wallRange[MAT[i]] : 0.0, buf);
             WallKey* keys = &s.wallKeys[static_cast<std::size_t>(q) * MW];
             double* wh = H > 0 ? &s.wallHist[static_cast<std::size_t>(q) * MW * H] : nullptr;
             const int oldCount = s.wallCount[q];
@@ -433,7 +408,9 @@ void forcesKernel(System::State& s) {
                 if constexpr (H > 0) {
                     int m = 0;
                     if constexpr (A::enabled) {
-                        // as below, but a history (bridge liquid) is never copied to two contacts
+                        // as below, but a history holding a bridge (liquid) is never copied to two
+                        // contacts; one without a bridge is handed over as by the dry law, so a wet
+                        // law without liquid gives the dry bits
                         while (m < oldCount && (used[m] || !(keys[m].wall == pt.wall && keys[m].feature == pt.feature))) ++m;
                         if (m == oldCount) {
                             m = 0;
@@ -441,7 +418,7 @@ void forcesKernel(System::State& s) {
                                                                   s.walls.featuresAdjacent(pt.wall, keys[m].feature, pt.feature))))
                                 ++m;
                         }
-                        if (m < oldCount) used[m] = true;
+                        if (m < oldCount && wh[m * H + HA] > 0.0) used[m] = true;
                     } else {
                         while (m < oldCount && !(keys[m].wall == pt.wall && keys[m].feature == pt.feature)) ++m;
                         if (m == oldCount) {

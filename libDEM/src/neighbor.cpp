@@ -180,16 +180,43 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     const int nt = s.nThreads;
     std::vector<std::vector<Index>> part(nt);
     const bool ranged = s.kernel->adhesionEnabled && s.maxExtraRange > 0.0;
+    // Adhesion with state (liquid bridges): a pair needs the reach beyond contact only while it
+    // holds a bridge, and a bridge forms at contact. So the list takes a pair within contact +
+    // skin (it may touch before the next build), or within contact + reach + skin if the old list
+    // had a bridge between the two (adhesion history > 0). The pairs left out would be released
+    // untouched by the force pass: results are bitwise the same, the list about half as long.
+    // Without an old list (first build, checkpoint restore) every pair within the reach is taken.
+    const bool bridgedOnly = ranged && !oldStart.empty() && H > s.kernel->adhesionOffset;
+    std::vector<Index> bStart(bridgedOnly ? N + 1 : 0, 0);
+    std::vector<GlobalId> bIds;
+    if (bridgedOnly) {
+        const int off = s.kernel->adhesionOffset;
+        for (std::size_t i = 0; i < N; ++i) {
+            const Index oi = prev[i];
+            if (oi >= 0)
+                for (Index ok = oldStart[oi]; ok < oldStart[oi + 1]; ++ok)
+                    if (oldActive[ok] && oldHist[static_cast<std::size_t>(ok) * H + off] > 0.0) bIds.push_back(oldPartner[ok]);
+            bStart[i + 1] = static_cast<Index>(bIds.size());
+        }
+    }
+    const Index* BSTART = bStart.data();
+    const GlobalId* BIDS = bIds.data();
     // cell-ordered copies: the candidate scan reads contiguous memory
     std::vector<Vec3> cX(N);
     std::vector<double> cR(N);
     std::vector<GlobalId> cId(N);
+    std::vector<int> cMat(ranged ? N : 0);
     for (std::size_t m = 0; m < N; ++m) {
         const Index j = s.cellOrder[m];
         cX[m] = X[j];
         cR[m] = p.radius[j] + s.skin;
         cId[m] = p.id[j];
+        if (ranged) cMat[m] = p.material[j];
     }
+    const int* CMAT = cMat.data();
+    const int* MATI = p.material.data();
+    const double* EXTRA = s.extraRange.data();
+    const int nMat = s.nMat;
     const Index* cellStart = s.cellStart.data();
     const Index* cellOrder = s.cellOrder.data();
     const Index* cellOf = s.cellOf.data();
@@ -219,13 +246,34 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                     const Index row = (z * dims[1] + y) * dims[0];
                     const Index mb = cellStart[row + x0], me = cellStart[row + x1 + 1];
                     if (ranged) {
-                        for (Index m = mb; m < me; ++m) {
-                            if (CID[m] <= idi) continue;
-                            const Index j = cellOrder[m];
-                            const double rc =
-                                Ri + CR[m] + s.kernel->range(s.pc(p.material[i], p.material[j]), Ri, RAD[j]);
-                            if ((xi - CX[m]).squaredNorm() < rc * rc) out.push_back(j);
+                        // the adhesion reach of the pair from the nMat x nMat table (the slot's
+                        // range(), kept there by the wet set-up), branch-free as below
+                        const double* rowRange = EXTRA + MATI[i] * nMat;
+                        std::size_t n = out.size();
+                        out.resize(n + (me - mb));
+                        Index* o = out.data();
+                        if (!bridgedOnly) {
+                            for (Index m = mb; m < me; ++m) {
+                                const double rc = Ri + CR[m] + rowRange[CMAT[m]];
+                                const Vec3 dd = xi - CX[m];
+                                const bool take = (CID[m] > idi) & (dd.squaredNorm() < rc * rc);
+                                o[n] = cellOrder[m];
+                                n += take;
+                            }
+                        } else {
+                            const GlobalId* bb = BIDS + BSTART[i];
+                            const GlobalId* be = BIDS + BSTART[i + 1];
+                            for (Index m = mb; m < me; ++m) {
+                                const double rt = Ri + CR[m];
+                                const double rc = rt + rowRange[CMAT[m]];
+                                const double d2 = (xi - CX[m]).squaredNorm();
+                                bool take = (CID[m] > idi) & (d2 < rt * rt);
+                                if (!take && bb != be && CID[m] > idi && d2 < rc * rc) take = std::find(bb, be, CID[m]) != be;
+                                o[n] = cellOrder[m];
+                                n += take;
+                            }
                         }
+                        out.resize(n);
                     } else {
                         // branch-free: write every candidate, advance only over the accepted ones
                         std::size_t n = out.size();
@@ -284,7 +332,10 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
             for (std::size_t i = 0; i < N; ++i) cand[i] = prev[i] < 0 ? 1 : s.wallCand[prev[i]];
         // near: within half the skin (+ reach) - a wall farther away cannot be reached before the
         // next build (the build criterion counts particle and wall travel)
-        std::vector<double> clear(N, 1e300);
+        // clear: to the nearest wall minus the reach (selects the near particles);
+        // touchClear: surface to the nearest wall (the force pass skips a particle without a wall
+        // bridge while it cannot touch: a bridge forms only at contact, so no reach is needed)
+        std::vector<double> clear(N, 1e300), touchClear(N, 1e300);
         const double nearSkin = 0.5 * s.skin;
 #pragma omp parallel num_threads(nt)
         {
@@ -296,7 +347,10 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                 const double reach = s.wallRange[p.material[i]];
                 s.walls.query(X[i], p.radius[i], (full ? candSkin : nearSkin) + reach, buf);
                 if (full) cand[i] = !buf.empty();
-                for (const WallContactPoint& pt : buf) clear[i] = std::min(clear[i], pt.distance - p.radius[i] - reach);
+                for (const WallContactPoint& pt : buf) {
+                    clear[i] = std::min(clear[i], pt.distance - p.radius[i] - reach);
+                    touchClear[i] = std::min(touchClear[i], pt.distance - p.radius[i]);
+                }
             }
         }
         if (full) {
@@ -307,7 +361,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
         for (std::size_t i = 0; i < N; ++i)
             if (clear[i] < nearSkin) {
                 s.wallNear.push_back(static_cast<Index>(i));
-                s.wallClear.push_back(clear[i]);
+                s.wallClear.push_back(touchClear[i]);
             }
         const std::size_t nn = s.wallNear.size();
         s.wallCount.assign(nn, 0);

@@ -101,7 +101,7 @@ struct System::State {
     // walls near particles (found at the build, within skin + range)
     static constexpr int maxWall = 8;
     std::vector<Index> wallNear;
-    std::vector<double> wallClear;  // surface clearance to the nearest wall at the build (<= 0: touching)
+    std::vector<double> wallClear;  // surface clearance to the nearest wall at the build (<= 0: touching), without the wet reach
     std::vector<int> wallCount;
     std::vector<WallKey> wallKeys;  // maxWall per near particle
     std::vector<double> wallHist;   // maxWall * H per near particle

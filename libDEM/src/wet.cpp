@@ -192,6 +192,8 @@ void wetSetup(System::State& s) {
             P.lubrication.with_bridge = c.wetFrictionWithBridge;
             if (std::find(thetas.begin(), thetas.end(), th) == thetas.end()) thetas.push_back(th);
         }
+    w.rt.cosTheta.resize(w.rt.pair.size());
+    for (std::size_t k = 0; k < w.rt.pair.size(); ++k) w.rt.cosTheta[k] = std::cos(w.rt.pair[k].capillary.contact_angle);
     if (model == bridge::CapillaryModel::Toroidal && c.toroidalTable) {
         for (double th : thetas) {
             // tabulate up to V/R^3 = 2: the films of two particles at the

@@ -1,16 +1,19 @@
 // Liquid bridges in the contact loop (adhesion "liquidBridge"): force equals the kernels',
 // Newton's third law, rupture exactly at s_c with the liquid returned, liquid conservation
-// (films + bridges + left) through formations, ruptures and outlet removal, 1 vs 2 threads,
-// checkpoint/restart, and a wet law without liquid giving the dry bits.
+// (films + bridges + left) over 10,000 particles through formations, ruptures and outlet
+// removal, 1 vs 2 threads, checkpoint/restart, and the wet slot switched off (a wet law without
+// liquid, or films without the wet law) giving the dry bits.
 #include "scene_util.hpp"
 
 #include "dem/bridge/capillary.hpp"
+#include "dem/walls/triangle_mesh.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <random>
 
 using namespace dem;
 
@@ -159,30 +162,68 @@ TEST(WetContact, PulledApartPairRupturesExactlyAtScAndReturnsItsLiquid) {
     EXPECT_LT(rel(p.liquid[1], film1), 1e-15);
 }
 
-TEST(WetContact, LiquidIsConservedThroughFormationsRupturesAndOutlets) {
-    const long n = 1500;  // ~25 s; the kernel-level test (test_bridge_liquid) runs 10,000 particles
-    System sys = wetScene(2, n, 0.1, "willett", "equal");
-    // trap door: particles below z = 1.5 mm in one quarter of the floor leave
-    sys.addOutlet(Region::box(Vec3(0, 0, -1), Vec3(0.006, 0.006, 0.0015)), "door");
+// 10,000 wet particles as a granular gas in a closed box (no gravity, random velocities up to
+// 0.3 m/s per component, solid fraction 0.24): every collision can form a bridge, and the pairs
+// that fly apart rupture theirs; the box walls hold wall bridges, and an outlet slab along one
+// wall takes particles (with their films) out. 400 steps.
+TEST(WetContact, LiquidIsConservedOver10000ParticlesWithThousandsOfFormationsAndRuptures) {
+    const int nx = 22, ny = 22, nz = 21;  // 10,164 particles on a jittered lattice
+    const double spacing = 1.3e-3, L = nx * spacing + 0.5e-3;  // 0.5 mm more room towards x = L
+    SystemConfig cfg;
+    cfg.threads = 1;
+    cfg.model = {"hertz", "hertzMindlin", "none", "liquidBridge"};
+    cfg.gravity = Vec3::Zero();
+    cfg.log = [](const std::string&) {};
+    cfg.wet.capillary = "willett";
+    cfg.wet.surfaceTension = 0.06;
+    cfg.wet.contactAngle = 0.1;
+    cfg.wet.waterContent = 0.05;
+    System sys(cfg);
+    const int steel = sys.materials().add({"steel", 2.7e6, 0.3, 7400});
+    const int wallMat = sys.materials().add({"wall", 2.7e6, 0.3, 7800});
+    PairProperties pp;
+    pp.friction = 0.3;
+    pp.restitution = 0.5;
+    sys.materials().setDefaultPair(pp);
+    sys.walls().addPlane(Vec3(0, 0, 0), Vec3::UnitX(), wallMat, "x0");
+    sys.walls().addPlane(Vec3(L, 0, 0), -Vec3::UnitX(), wallMat, "x1");
+    sys.walls().addPlane(Vec3(0, 0, 0), Vec3::UnitY(), wallMat, "y0");
+    sys.walls().addPlane(Vec3(0, ny * spacing, 0), -Vec3::UnitY(), wallMat, "y1");
+    sys.walls().addPlane(Vec3(0, 0, 0), Vec3::UnitZ(), wallMat, "z0");
+    sys.walls().addPlane(Vec3(0, 0, nz * spacing), -Vec3::UnitZ(), wallMat, "z1");
+    // outlet: the centres within 0.7 mm of the wall x = L (a particle enters it as it comes
+    // within 0.15-0.25 mm of that wall); the lattice starts 1.1 mm or more away
+    sys.addOutlet(Region::box(Vec3(L - 0.7e-3, -1, -1), Vec3(1, 1, 1)), "side");
+    std::mt19937_64 rng(2026);
+    auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };  // [0, 1), portable
+    for (int a = 0; a < nx; ++a)
+        for (int b = 0; b < ny; ++b)
+            for (int c = 0; c < nz; ++c) {
+                const double r = 0.5e-3 * (0.9 + 0.2 * u());
+                const Vec3 x = spacing * Vec3(a + 0.5, b + 0.5, c + 0.5) + 0.1e-3 * Vec3(u() - 0.5, u() - 0.5, u() - 0.5);
+                sys.addParticle(x, r, steel, 0.6 * Vec3(u() - 0.5, u() - 0.5, u() - 0.5));
+            }
+    const std::size_t n0 = sys.size();
+    ASSERT_GE(n0, 10000u);
     sys.setup();
     const double total0 = sys.liquidBalance().total();
     ASSERT_GT(total0, 0.0);
     double worst = 0.0;
-    for (int k = 0; k < 14; ++k) {
-        sys.step(400);
+    for (int k = 0; k < 8; ++k) {
+        sys.step(50);
         worst = std::max(worst, rel(sys.liquidBalance().total(), total0));
     }
     const WetDiagnostics d = sys.wetDiagnostics();
     double leftRecorded = 0.0;
     for (const OutletRecord& r : sys.outletLog()) leftRecorded += r.liquid;
-    std::printf("conservation: %zu particles remain of %ld, %ld formations, %ld ruptures, %ld bridges, %ld wall bridges, "
-                "film %.4e bridge %.4e left %.4e m^3, clusters %zu (largest %zu), bridge/weight max %.3f, worst "
-                "relative balance error %.2e\n",
-                sys.size(), n, d.formations, d.ruptures, d.bridges, d.wallBridges, d.liquid.film, d.liquid.bridge,
-                d.liquid.left, d.clusters, d.largestCluster, d.maxBridgeToWeight, worst);
-    EXPECT_LT(worst, 1e-12);
-    EXPECT_GT(d.formations, 2000);
-    EXPECT_GT(d.ruptures, 500);
+    std::printf("conservation (10k gas): %zu particles remain of %zu after %ld steps, %ld formations, %ld ruptures, "
+                "%ld bridges, %ld wall bridges, film %.6e bridge %.6e left %.6e m^3 (of %.6e), worst relative "
+                "balance error %.2e\n",
+                sys.size(), n0, sys.stepCount(), d.formations, d.ruptures, d.bridges, d.wallBridges, d.liquid.film,
+                d.liquid.bridge, d.liquid.left, total0, worst);
+    EXPECT_LE(worst, 1e-12);
+    EXPECT_GE(d.formations, 1000);
+    EXPECT_GE(d.ruptures, 1000);
     EXPECT_GT(d.wallBridges, 0);
     EXPECT_GT(sys.outletLog().size(), 10u);
     EXPECT_GT(d.liquid.left, 0.0);
@@ -261,4 +302,70 @@ TEST(WetContact, WetLawWithoutLiquidGivesTheDryBits) {
         ASSERT_EQ(std::memcmp(dry.particles().v[i].data(), wet.particles().v[i].data(), 24), 0);
     }
     EXPECT_GT(dry.diagnostics().contacts, 15);
+}
+
+// The wet slot compiled in but switched off changes nothing in a dry scene: the hopper of
+// bench_wet_hopper, smaller (triangle-mesh walls with facet/edge hand-over of wall histories, a
+// gate switched off mid-run, an outlet), on 1 thread, run (a) with the dry law, (b) with the
+// liquid-bridge law and no liquid, (c) with the dry law and a wet configuration (films given,
+// adhesion none). Positions, velocities and spins must agree bitwise.
+TEST(WetContact, WetSlotSwitchedOffGivesTheDryBitsInAHopper) {
+    auto run = [](const std::string& adhesion, double water) {
+        const double E = 2.7e6, d = 2e-3;
+        SystemConfig cfg;
+        cfg.threads = 1;
+        cfg.model = {"hertz", "hertzMindlin", "epsd", adhesion};
+        cfg.skin = 0.4e-3;
+        cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);
+        cfg.log = [](const std::string&) {};
+        cfg.wet.capillary = "willett";
+        cfg.wet.waterContent = water;
+        System sys(cfg);
+        const int steel = sys.materials().add({"steel", E, 0.3, 7400});
+        const int wallMat = sys.materials().add({"wall", E, 0.3, 7400});
+        PairProperties pp;
+        pp.friction = 0.3;
+        pp.restitution = 0.5;
+        pp.rollingFriction = 0.05;
+        sys.materials().setDefaultPair(pp);
+        HopperGeometry hg;
+        hg.cylinderRadius = 0.015;
+        hg.halfAngle = 30.0 * pi / 180.0;
+        hg.orificeRadius = 0.005;
+        hg.cylinderHeight = 0.03;
+        hg.segments = 24;
+        hg.maxStripHeight = 0.005;
+        const TriangleMesh mesh = makeConicalHopperMesh(hg);
+        sys.walls().addTriangleMesh(mesh.vertices, mesh.triangles, wallMat, "hopper");
+        const int gate = sys.walls().addDisc(Vec3(0, 0, 0), Vec3::UnitZ(), 0.0, 0.008, wallMat, "gate");
+        sys.addOutlet(Region::box(Vec3(-1, -1, -1), Vec3(1, 1, -0.02)), "below");
+        InsertionSpec ins;
+        ins.region = Region::cylinder(Vec3(0, 0, hg.coneHeight()), Vec3::UnitZ(), hg.cylinderRadius - 0.5e-3, 0.025);
+        ins.diameter = SizeDistribution::uniform(0.9 * d, 1.1 * d);
+        ins.material = steel;
+        ins.count = 500;
+        ins.seed = 5;
+        sys.addInserter(ins);
+        sys.step(1800);
+        sys.setWallActive(gate, false);
+        sys.step(1200);
+        return sys;
+    };
+    System dry = run("none", 0.0), off = run("liquidBridge", 0.0), films = run("none", 0.1);
+    EXPECT_GT(dry.outletLog().size(), 5u);  // the scene discharges
+    EXPECT_GT(dry.diagnostics().contacts, 100);
+    EXPECT_GT(films.particles().liquid[0], 0.0);  // (c) carries films, inert
+    for (const System* o : {&off, &films}) {
+        ASSERT_EQ(dry.size(), o->size());
+        EXPECT_EQ(dry.outletLog().size(), o->outletLog().size());
+        EXPECT_EQ(dry.diagnostics().contacts, o->diagnostics().contacts);
+        for (std::size_t i = 0; i < dry.size(); ++i) {
+            ASSERT_EQ(dry.particles().id[i], o->particles().id[i]);
+            ASSERT_EQ(std::memcmp(dry.particles().x[i].data(), o->particles().x[i].data(), 24), 0) << i;
+            ASSERT_EQ(std::memcmp(dry.particles().v[i].data(), o->particles().v[i].data(), 24), 0) << i;
+            ASSERT_EQ(std::memcmp(dry.particles().omega[i].data(), o->particles().omega[i].data(), 24), 0) << i;
+        }
+    }
+    std::printf("wet slot off: %zu particles left in the hopper, %zu out, %ld contacts: bitwise equal to dry\n",
+                dry.size(), dry.outletLog().size(), dry.diagnostics().contacts);
 }

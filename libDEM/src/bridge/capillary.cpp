@@ -1,21 +1,16 @@
 // Capillary force kernels; formulas and sources are in capillary.hpp and
 // libDEM/doc/liquid_bridges.md.
 #include "dem/bridge/capillary.hpp"
+#include "dem/bridge/toroidal_table.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "dem/bridge/toroidal_table.hpp"
 #include "dem/types.hpp"
 
 namespace dem::bridge {
 
-double effective_radius(double R1, double R2)
-{
-    if (!(R2 > 0.0) || std::isinf(R2)) return 2.0 * R1;  // wall: limit R2 -> infinity
-    return 2.0 * R1 * R2 / (R1 + R2);
-}
 
 double reduced_radius(double R1, double R2) { return 0.5 * effective_radius(R1, R2); }
 
@@ -255,23 +250,10 @@ double capillary_force(const CapillaryParams& p, double R, double gap, double vo
 
 double capillary_force_within_range(const CapillaryParams& p, double R, double gap, double volume)
 {
-    const double s = gap > 0.0 ? gap : 0.0;
-    switch (p.model) {
-        case CapillaryModel::Willett: {
-            const double S = 0.5 * s / std::sqrt(volume / R);
-            return 2.0 * pi * R * p.surface_tension * std::cos(p.contact_angle) / (1.0 + 2.1 * S + 10.0 * S * S);
-        }
-        case CapillaryModel::Rabinovich: {
-            const double dsp = 0.5 * (std::sqrt(s * s + 2.0 * volume / (pi * R)) - s);
-            double F = 2.0 * pi * R * p.surface_tension * std::cos(p.contact_angle) / (1.0 + 0.5 * s / dsp);
-            if (p.rabinovich_tension_term) {
-                const double alpha = std::sqrt(2.0 * dsp / R);
-                F += 2.0 * pi * R * p.surface_tension * std::sin(alpha) * std::sin(p.contact_angle + alpha);
-            }
-            return F;
-        }
-        default: return capillary_force(p, R, gap, volume);
-    }
+    if (p.model == CapillaryModel::Willett || p.model == CapillaryModel::Rabinovich)
+        return capillary_force_within_range(p, std::cos(p.contact_angle), R, gap, volume);
+    if (p.model == CapillaryModel::Toroidal && p.table) return p.table->force_within_range(R, gap, volume, p.surface_tension);
+    return capillary_force(p, R, gap, volume);
 }
 
 }  // namespace dem::bridge

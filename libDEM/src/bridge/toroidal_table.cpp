@@ -108,6 +108,13 @@ double ToroidalTable::force(double R, double gap, double volume, double sigma) c
     if (!(volume > 0.0)) return 0.0;
     const double s = gap > 0.0 ? gap : 0.0;
     if (s >= rupture_distance(volume, theta_)) return 0.0;
+    return force_within_range(R, gap, volume, sigma);
+}
+
+double ToroidalTable::force_within_range(double R, double gap, double volume, double sigma) const
+{
+    if (!(volume > 0.0)) return 0.0;
+    const double s = gap > 0.0 ? gap : 0.0;
     const double p = phi(R, s, volume);
     if (!(p > 0.0)) return 0.0;
     const UnitBridge b = unit_bridge(s / R, p, cos_theta_, sin_theta_, theta_);

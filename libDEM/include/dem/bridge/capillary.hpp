@@ -19,8 +19,11 @@
 //    161, 138: s_c = (1 + theta/2) V^(1/3).
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <string_view>
+
+#include "dem/types.hpp"
 
 namespace dem::bridge {
 
@@ -34,7 +37,12 @@ namespace dem::bridge {
 // Equal spheres give R; a wall (R2 -> infinity) gives 2 R1, so that the force at
 // contact 2 pi R sigma cos(theta) becomes the sphere-plane value 4 pi R1 sigma cos(theta).
 // Pass R2 = std::numeric_limits<double>::infinity() (or <= 0) for a wall.
-double effective_radius(double R1, double R2);
+// (Inline: the contact loop calls it per bridge and step.)
+inline double effective_radius(double R1, double R2)
+{
+    if (!(R2 > 0.0) || R2 == std::numeric_limits<double>::infinity()) return 2.0 * R1;  // wall: limit R2 -> infinity
+    return 2.0 * R1 * R2 / (R1 + R2);
+}
 
 // Reduced radius R* = R1 R2 / (R1 + R2) used by the viscous (Reynolds) forces:
 // R/2 for equal spheres (the paper's eq. 5-6), R1 for a wall. Equals effective_radius()/2.
@@ -139,5 +147,32 @@ double capillary_force(const CapillaryParams& p, double R, double gap, double vo
 // against BridgeState::rupture_gap): skips the cube root of the rupture test. Used by the
 // adhesion slot; for gap >= s_c its result is undefined (not zero).
 double capillary_force_within_range(const CapillaryParams& p, double R, double gap, double volume);
+
+// capillary_force_within_range with cos(theta) supplied by the caller (the contact loop keeps it
+// per material pair instead of calling cos per bridge and step); the same expressions, so the
+// same bits. Inline for the closed forms; other models go through capillary_force.
+inline double capillary_force_within_range(const CapillaryParams& p, double cos_theta, double R, double gap,
+                                           double volume)
+{
+    const double s = gap > 0.0 ? gap : 0.0;
+    switch (p.model) {
+        case CapillaryModel::Willett: {
+            // Willett et al. (2000) eq. (12)-(13)
+            const double S = 0.5 * s / std::sqrt(volume / R);
+            return 2.0 * pi * R * p.surface_tension * cos_theta / (1.0 + 2.1 * S + 10.0 * S * S);
+        }
+        case CapillaryModel::Rabinovich: {
+            // Rabinovich et al. (2005) eq. (19)-(20), as rabinovich_force
+            const double dsp = 0.5 * (std::sqrt(s * s + 2.0 * volume / (pi * R)) - s);
+            double F = 2.0 * pi * R * p.surface_tension * cos_theta / (1.0 + 0.5 * s / dsp);
+            if (p.rabinovich_tension_term) {
+                const double alpha = std::sqrt(2.0 * dsp / R);
+                F += 2.0 * pi * R * p.surface_tension * std::sin(alpha) * std::sin(p.contact_angle + alpha);
+            }
+            return F;
+        }
+        default: return capillary_force_within_range(p, R, gap, volume);  // the out-of-line dispatch
+    }
+}
 
 }  // namespace dem::bridge

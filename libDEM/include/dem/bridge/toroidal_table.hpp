@@ -36,6 +36,8 @@ public:
 
     // Capillary force [N] (paper eq. 4), 0 at or beyond s_c, like toroidal_force().
     double force(double R, double gap, double volume, double sigma) const;
+    // The same for a bridge known to be alive (gap < s_c): without the rupture test's cube root.
+    double force_within_range(double R, double gap, double volume, double sigma) const;
 
 private:
     double theta_;

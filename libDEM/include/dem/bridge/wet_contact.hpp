@@ -52,14 +52,19 @@ struct WetSlotForce {
     double capillary = 0.0;
 };
 
+// cos_theta: cos(p.capillary.contact_angle) if the caller keeps it (the contact loop does, per
+// material pair); NaN: computed here.
 inline WetSlotForce wet_slot_force(const WetContactParams& p, const BridgeState& b, double Ri, double Rj,
-                                   double gap, double vn, const Vec3& vt)
+                                   double gap, double vn, const Vec3& vt,
+                                   double cos_theta = std::numeric_limits<double>::quiet_NaN())
 {
     WetSlotForce f;
     if (!b.active || gap >= b.rupture_gap) return f;
     const double Rjj = Rj > 0.0 ? Rj : std::numeric_limits<double>::infinity();
     const double R = effective_radius(Ri, Rjj);
-    f.capillary = capillary_force_within_range(p.capillary, R, gap, b.volume);
+    f.capillary = cos_theta == cos_theta
+                      ? capillary_force_within_range(p.capillary, cos_theta, R, gap, b.volume)
+                      : capillary_force_within_range(p.capillary, R, gap, b.volume);
     f.fn = -f.capillary;
     if (p.viscous.viscosity > 0.0) {
         const double Rs = 0.5 * R;

@@ -36,6 +36,7 @@ namespace dem {
 struct WetRuntime {
     int nMat = 0;
     std::vector<bridge::WetContactParams> pair;  // nMat x nMat (material pair; walls use their material)
+    std::vector<double> cosTheta;                // nMat x nMat: cos of pair[].capillary.contact_angle
     std::vector<std::unique_ptr<bridge::ToroidalTable>> tables;  // one per distinct contact angle
     const double* liquid = nullptr;  // Particles::liquid
     double minFilmVolume = 0.0, minFilmThickness = 0.0;
@@ -64,7 +65,8 @@ struct AdhesionLiquidBridge {
         if (gap >= h[3]) return true;     // beyond s_c: force 0, the serial pass ruptures it
         const WetRuntime& W = *static_cast<const WetRuntime*>(g.user);
         const bridge::BridgeState b = bridge::unpack(h);
-        const bridge::WetSlotForce w = bridge::wet_slot_force(W.at(g.mi, g.mj), b, g.Ri, g.Rj, gap, g.vn, g.vt);
+        const int pm = g.mi * W.nMat + g.mj;
+        const bridge::WetSlotForce w = bridge::wet_slot_force(W.pair[pm], b, g.Ri, g.Rj, gap, g.vn, g.vt, W.cosTheta[pm]);
         f.fn += w.fn;
         f.ft += w.ft;
         return true;
