@@ -26,6 +26,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cfenv>
 #include <cstdlib>
 #include <ctime>
 #include <memory>
@@ -158,6 +159,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "-repeats must be >= 1\n");
         return 2;
     }
+    // BENCH_FPE=1: trap invalid operations, division by zero and overflow, as OpenFOAM does
+    // (FOAM_SIGFPE) when libDEM runs inside wetDEMFoam
+    if (std::getenv("BENCH_FPE")) feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
     std::vector<Case> cases;
     for (const std::string& m : models) {
         if (m == "dry" || m == "wetOff") {

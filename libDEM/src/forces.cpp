@@ -155,7 +155,10 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             b.reff[m] = reff;
             const double meff = d * b.rs[m] * inv;
             b.meff[m] = meff;
-            const double a = std::sqrt(std::max(reff * delta, 0.0));
+            // sqrt(R* max(delta, 0)), not sqrt(max(R* delta, 0)): GCC vectorises the latter as a
+            // square root of the negative product masked afterwards, which raises the invalid flag
+            // (a trap under OpenFOAM's FOAM_SIGFPE) for a bridged pair beyond contact; same bits
+            const double a = std::sqrt(reff * std::max(delta, 0.0));
             b.a[m] = a;
             b.ds[m] = NL::dampingScaleOf(meff, a);
         }
