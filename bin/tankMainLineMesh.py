@@ -61,14 +61,16 @@ def main():
     R, H, alpha, rh, Lh, cell = (p[k] for k in ("R", "H", "alpha", "rHole", "lHole", "cell"))
     do, n_or = p["dOrifice"], int(p["orificeCells"])
     if not (R > rh > 0 and H > 0 and 0 < alpha < 90 and Lh > 0 and cell > 0):
-        fail("need R > rHole > 0, H > 0, 0 < alpha < 90, lHole > 0, cell > 0")
+        fail("need R > rHole > 0, H > 0, 0 < alpha < 90, lHole > 0, cell > 0 (the tutorial's caseParameters: "
+             "tankDiameter, tankHeight, coneHalfAngle, holeDiameter, holeLength, cell)")
     a = rh                       # the mixer's and the duct's half-width
     ro = 0.5 * do
     b = ro / math.sqrt(2)        # the lattice's inner lines: the aperture's corners
     if not (0 < ro < 0.8 * a):
-        fail("need 0 < dOrifice < 1.6 rHole (the orifice inside the %g m duct)" % (2 * a))
+        fail("need 0 < dOrifice < 0.8 x the hole's diameter (caseParameters orificeDiameter %g m, holeDiameter "
+             "%g m: the orifice sits in a duct as wide as the hole)" % (do, 2 * rh))
     if n_or < 4:
-        fail("orificeCells must be at least 4 (cells across the orifice)")
+        fail("orificeCells (caseParameters) must be at least 4 (cells across the orifice), not %g" % p["orificeCells"])
 
     verts, vid = [], {}
 
@@ -98,7 +100,8 @@ def main():
               (hc, "circle", R, 0.35 * R, True, "coneWall"),
               (z_lid, "circle", R, a, False, "cylinderWall")]
     if a >= 0.7 * R:
-        fail("the balance pipe (%g m square) does not fit the lid (R = %g m)" % (2 * a, R))
+        fail("the balance pipe (%g m square, as wide as the hole) does not fit the lid of radius %g m "
+             "(caseParameters tankDiameter x scale, holeDiameter)" % (2 * a, R))
     n = max(2, int(round(0.7 * R / cell)))
     nr = max(2, int(round(0.5 * R / cell)))
     for L, (z, shape, size, s, bow, _) in enumerate(levels):
@@ -140,7 +143,8 @@ def main():
     x_t0 = x_t1 - 2 * a
     x_in = x_t0 - 2 * a                  # ... and the inlet
     if x_t1 > x_ou - 2 * do:
-        fail("no room for the orifice between the tank (R %g m) and the mixer" % R)
+        fail("no room for the orifice between the tank (radius %g m) and the mixer: a larger tankDiameter x scale "
+             "or a smaller orificeDiameter (caseParameters)" % R)
     X = [x_in, x_t0, x_t1, x_ou, x_od, x_mix]
     zc = z_f + a
     ylines = [-a, -b, b, a]
