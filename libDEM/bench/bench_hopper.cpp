@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 
@@ -35,6 +36,13 @@ double currentRssMB() {
     return 0;
 }
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+// CPU time of the process (all threads): on a shared, loaded machine the rate per CPU second is
+// steadier than the wall-clock rate (for one thread).
+double cpuNow() {
+    timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,8 +136,10 @@ int main(int argc, char** argv) {
     // static bed: the settled pack, timed alone
     const long buildsBefore = sys.neighbourBuilds();
     t0 = now();
+    double c0 = cpuNow();
     sys.step(staticSteps);
     const double tStatic = now() - t0;
+    const double cpuStatic = cpuNow() - c0;
     const double rateStatic = sys.size() * double(staticSteps) / tStatic;
     std::printf("static bed: %ld steps, %.3e particle-steps/s, %ld contacts, %ld wall contacts, %zu list pairs, %ld builds\n",
                 staticSteps, rateStatic, sys.diagnostics().contacts, sys.diagnostics().wallContacts, sys.neighbourPairs(),
@@ -143,11 +153,13 @@ int main(int argc, char** argv) {
     const long dischargeSteps = static_cast<long>(discharge / sys.dt());
     double particleSteps = 0;
     t0 = now();
+    c0 = cpuNow();
     for (long k = 0; k < dischargeSteps; k += 100) {
         particleSteps += double(sys.size()) * 100;
         sys.step(100);
     }
     const double tDis = now() - t0;
+    const double cpuDis = cpuNow() - c0;
     const double rateDis = particleSteps / tDis;
     // mass flow rate over the second half of the discharge window (past the start-up)
     double m = 0;
@@ -164,7 +176,10 @@ int main(int argc, char** argv) {
     const double peak = peakRssMB();
     std::printf("memory: peak RSS %.1f MB, %.0f bytes per particle (peak - baseline %.1f MB)\n", peak,
                 (peak - baseRss) * 1024 * 1024 / double(n), baseRss);
-    std::printf("RESULT libdem N=%ld threads=%d static=%.4e discharge=%.4e flow=%.5f bytes_per_particle=%.0f\n", n,
-                threads, rateStatic, rateDis, W, (peak - baseRss) * 1024 * 1024 / double(n));
+    std::printf("RESULT libdem N=%ld threads=%d static=%.4e discharge=%.4e flow=%.5f bytes_per_particle=%.0f "
+                "static_cpu=%.4e discharge_cpu=%.4e\n",
+                n, threads, rateStatic, rateDis, W, (peak - baseRss) * 1024 * 1024 / double(n),
+                rateStatic * tStatic / std::max(cpuStatic, 1e-300),
+                particleSteps / std::max(cpuDis, 1e-300));
     return 0;
 }

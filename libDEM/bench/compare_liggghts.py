@@ -34,7 +34,9 @@ def libdem(a, n, E, threads, work):
            "-static", str(a.static), "-discharge", str(a.discharge), "-skin", str(a.skin)]
     out, rss = run(cmd, work)
     m = re.search(r"RESULT libdem .* static=(\S+) discharge=(\S+) flow=(\S+)", out)
-    return dict(static=float(m.group(1)), discharge=float(m.group(2)), flow=float(m.group(3)), rss=rss / n)
+    c = re.search(r"static_cpu=(\S+) discharge_cpu=(\S+)", out)
+    return dict(static=float(m.group(1)), discharge=float(m.group(2)), flow=float(m.group(3)), rss=rss / n,
+                static_cpu=float(c.group(1)), discharge_cpu=float(c.group(2)))
 
 
 def liggghts(a, n, E, procs, work, geo):
@@ -80,8 +82,8 @@ def main():
     print("%7s %8s %3s | %-22s | %-22s | %-13s | %-17s | %s" % ("N", "E", "thr", "static (libDEM/LIG)", "discharge (libDEM/LIG)",
           "ratio st/dis", "bytes/particle", "flow kg/s libDEM LIG (Beverloo %.3f)" % beverloo))
     if a.libdem_only:
-        print("%7s %8s %3s | %-11s %-11s | %-22s | %s" % ("N", "E", "thr", "static", "discharge",
-              "ns/particle-step st/dis", "cost vs first N st/dis"))
+        print("%7s %8s %3s | %-11s %-11s | %-22s | %-22s | %s" % ("N", "E", "thr", "static", "discharge",
+              "ns/particle-step st/dis", "CPU ns/p-step st/dis", "CPU cost vs first N st/dis"))
         first = {}
         for n in a.n:
             for E in a.E:
@@ -90,9 +92,11 @@ def main():
                         L = [libdem(a, n, E, th, work) for _ in range(a.repeat)]
                     st = statistics.median(r["static"] for r in L)
                     di = statistics.median(r["discharge"] for r in L)
-                    f = first.setdefault((E, th), (st, di))
-                    print("%7d %8.3g %3d | %.3e %.3e | %8.1f / %8.1f | %5.2f / %5.2f" % (
-                        n, E, th, st, di, 1e9 / st, 1e9 / di, f[0] / st, f[1] / di), flush=True)
+                    sc = statistics.median(r["static_cpu"] for r in L)
+                    dc = statistics.median(r["discharge_cpu"] for r in L)
+                    f = first.setdefault((E, th), (sc, dc))
+                    print("%7d %8.3g %3d | %.3e %.3e | %8.1f / %8.1f | %8.1f / %8.1f | %5.2f / %5.2f" % (
+                        n, E, th, st, di, 1e9 / st, 1e9 / di, 1e9 / sc, 1e9 / dc, f[0] / sc, f[1] / dc), flush=True)
         return
     for n in a.n:
         for E in a.E:
