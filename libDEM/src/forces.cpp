@@ -76,30 +76,10 @@ struct PairBatch {
     alignas(64) double dx[kBatch], dy[kBatch], dz[kBatch], d2[kBatch], rs[kBatch], ms[kBatch], rr[kBatch];
     alignas(64) double nx[kBatch], ny[kBatch], nz[kBatch], delta[kBatch], reff[kBatch], meff[kBatch], a[kBatch],
         ds[kBatch];
-    alignas(64) double hx[kBatch], hy[kBatch], hz[kBatch];  // tangential history, rotated in pass 2
     Index i[kBatch], j[kBatch], k[kBatch];
     int n = 0;
 };
 
-// detail::rotateIntoPlane for a batch (the same operations in the same order, so the same bits):
-// xi -= (xi . n) n, then rescaled to its old length; a zero history stays as it was. Branch-free,
-// so that the division and the square root of many contacts overlap (one contact's dependent
-// div -> sqrt chain took ~25 % of the pair pass in a static bed, where every contact has a history).
-DEM_INLINE void rotateHistoryBatch(PairBatch& b, int n) {
-#pragma omp simd
-    for (int m = 0; m < n; ++m) {
-        const double x = b.hx[m], y = b.hy[m], z = b.hz[m];
-        const double l2 = x * x + y * y + z * z;
-        const double c = x * b.nx[m] + y * b.ny[m] + z * b.nz[m];
-        const double px = x - c * b.nx[m], py = y - c * b.ny[m], pz = z - c * b.nz[m];
-        const double p2 = px * px + py * py + pz * pz;
-        const double r = p2 > 0.0 ? std::sqrt(l2 / (p2 > 0.0 ? p2 : 1.0)) : 1.0;
-        const bool keep = l2 == 0.0;
-        b.hx[m] = keep ? x : px * r;
-        b.hy[m] = keep ? y : py * r;
-        b.hz[m] = keep ? z : pz * r;
-    }
-}
 
 // Wet laws (an adhesion slot with state, liquid bridges): pass 1 also keeps the pairs that are
 // not touching but hold a bridge (adhesion history > 0: the slot's apply() adds its force), pass 3
@@ -112,7 +92,6 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     using NL = typename Law::Normal;
     using A = typename Law::Adhesion;
     constexpr int H = Law::historySize;
-    constexpr bool rotT = Law::Tangential::rotatesHistory;  // its history is h[0..2]
     [[maybe_unused]] constexpr int HA = Law::historyT + Law::historyR;  // adhesion part of the history
     Particles& p = s.p;
     const Index N = static_cast<Index>(p.size());
@@ -162,7 +141,6 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             b.a[m] = a;
             b.ds[m] = NL::dampingScaleOf(meff, a);
         }
-        if constexpr (rotT) rotateHistoryBatch(b, n);
         // pass 3: the slots, contact by contact in list order
         for (int m = 0; m < n; ++m) {
             const Index i = b.i[m], j = b.j[m], k = b.k[m];
@@ -215,13 +193,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
             ContactForce cf;
             double fe;
-            double* h = hist + static_cast<std::ptrdiff_t>(k) * H;
-            if constexpr (rotT) {
-                h[0] = b.hx[m];
-                h[1] = b.hy[m];
-                h[2] = b.hz[m];
-            }
-            Law::template evaluateTouching<rotT>(g, c, h, cf, fe);
+            Law::evaluateTouching(g, c, hist + static_cast<std::ptrdiff_t>(k) * H, cf, fe);
             act[k] = 1;
             if constexpr (A::enabled) {
                 if (pairEv && A::pending(g, hist + static_cast<std::ptrdiff_t>(k) * H + HA)) pairEv->push_back(k);
@@ -276,11 +248,6 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             b.i[m] = i;
             b.j[m] = j;
             b.k[m] = k;
-            if constexpr (rotT) {
-                b.hx[m] = hist[k * H];
-                b.hy[m] = hist[k * H + 1];
-                b.hz[m] = hist[k * H + 2];
-            }
             b.n += keep & (msum != 0.0);
             if (!keep & (act[k] != 0)) {  // separated (and no bridge): the history is dropped
                 act[k] = 0;
@@ -315,8 +282,7 @@ void forcesKernel(System::State& s) {
     const double* IM = p.invMass.data();
     const double* II = p.invInertia.data();
     const int* MAT = p.material.data();
-    if (!s.hotFresh) refreshHot(s);
-    s.hotFresh = false;
+    refreshHot(s);
     const Index nNear = static_cast<Index>(s.wallNear.size());
     double maxRatio = 0.0;
     long nc = 0, nw = 0;

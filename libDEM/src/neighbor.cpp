@@ -84,7 +84,6 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     const int H = s.H;
     constexpr int MW = System::State::maxWall;
 
-    s.hotFresh = false;  // particles may be renumbered or removed below
     const double movedSinceBuild = s.lastMaxDisp + s.wallDisp;
     // 1. snapshot the old list by global ids
     const std::size_t oldN = restoring ? 0 : std::min(s.listN, p.size());

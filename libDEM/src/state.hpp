@@ -116,7 +116,6 @@ struct System::State {
     long fullWallQueries = 0;
 
     std::vector<HotParticle> hot;
-    bool hotFresh = false;  // hot was filled by this step's drift (no list build since): no refresh
     const void* adhesionData = nullptr;  // handed to adhesion slots as ContactGeometry::user
     std::unique_ptr<WetState> wet;       // liquid bridges (adhesion liquidBridge)
     // threads

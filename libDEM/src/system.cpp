@@ -399,10 +399,6 @@ void System::step(long n) {
         const int nt = s.nThreads;
         double maxd2 = 0.0;
         const bool sameList = s.x0.size() == p.size();
-        // the force pass's packed copy (refreshHot) is written here, while x, v, omega are in
-        // registers; a list build (which may renumber particles) makes the force pass refresh it
-        const bool fillHot = s.hot.size() == p.size();
-        HotParticle* hot = s.hot.data();
         // velocity Verlet (the paper's eqs. 7-8): half kick, drift
 #pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2)
         for (Index i = 0; i < N; ++i) {
@@ -410,18 +406,7 @@ void System::step(long n) {
             p.omega[i] += (hdt * p.invInertia[i]) * p.torque[i];
             p.x[i] += dt * p.v[i];
             if (sameList) maxd2 = std::max(maxd2, (p.x[i] - s.x0[i]).squaredNorm());
-            if (fillHot) {
-                HotParticle& h = hot[i];
-                h.x = p.x[i];
-                h.r = p.radius[i];
-                h.v = p.v[i];
-                h.invM = p.invMass[i];
-                h.w = p.omega[i];
-                h.invI = p.invInertia[i];
-                h.mat = p.material[i];
-            }
         }
-        s.hotFresh = fillHot;
         if (s.walls.size() > 0) {
             s.walls.advance(dt);
             double vw = 0.0;

@@ -51,9 +51,7 @@ struct ContactLaw {
 
     // The touching branch of evaluate (g.delta > 0), with g.dampScale already set
     // (N::dampingScaleOf(g.meff, g.a)): the batched force loop computes the square roots of many
-    // contacts at once. historyRotated: the tangential history is in the current tangent plane
-    // already (T::rotatesHistory, done by the batched loop).
-    template <bool historyRotated = false>
+    // contacts at once.
     DEM_INLINE static void evaluateTouching(const ContactGeometry& g, const PairCoeffs& c, double* h, ContactForce& out,
                                         double& fe) {
         out.fn = N::force(g, c, fe);
@@ -63,12 +61,12 @@ struct ContactLaw {
             if (mu != c.mu) {
                 PairCoeffs cw = c;
                 cw.mu = mu;
-                out.ft = T::template force<N, historyRotated>(g, cw, out.fn, h);
+                out.ft = T::template force<N>(g, cw, out.fn, h);
             } else {
-                out.ft = T::template force<N, historyRotated>(g, c, out.fn, h);
+                out.ft = T::template force<N>(g, c, out.fn, h);
             }
         } else {
-            out.ft = T::template force<N, historyRotated>(g, c, out.fn, h);
+            out.ft = T::template force<N>(g, c, out.fn, h);
         }
         out.mroll = R::torque(g, c, out.fn, fe, h + historyT);
         if constexpr (A::enabled) A::apply(g, c, h + historyT + historyR, out);

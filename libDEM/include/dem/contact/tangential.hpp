@@ -3,9 +3,7 @@
 // the current tangent plane).
 //
 // Each step the history is first rotated into the tangent plane of the current
-// normal, keeping its length (as LIGGGHTS does), then advanced by v_t dt. With
-// historyRotated the caller has done the rotation already (the batched force loop
-// rotates many contacts' histories in one vectorised loop, by the same expressions).
+// normal, keeping its length (as LIGGGHTS does), then advanced by v_t dt.
 //
 // "hertzMindlin": incremental spring k_t = 8 G* sqrt(R* delta) (Mindlin 1949;
 //   Di Renzo & Di Maio 2004, "no-slip" model), linear k_t for the linear normal
@@ -28,8 +26,7 @@
 namespace dem {
 
 namespace detail {
-// Rotate xi into the plane normal to n, keeping its magnitude. (rotateHistoryBatch in
-// forces.cpp repeats these expressions, operation for operation, for many contacts.)
+// Rotate xi into the plane normal to n, keeping its magnitude.
 DEM_INLINE void rotateIntoPlane(double* h, const Vec3& n) {
     Vec3 xi(h[0], h[1], h[2]);
     const double l2 = xi.squaredNorm();
@@ -44,8 +41,7 @@ DEM_INLINE void rotateIntoPlane(double* h, const Vec3& n) {
 struct TangentialNone {
     static constexpr const char* name = "none";
     static constexpr int historySize = 0;
-    static constexpr bool rotatesHistory = false;
-    template <class Normal, bool historyRotated = false>
+    template <class Normal>
     DEM_INLINE static Vec3 force(const ContactGeometry&, const PairCoeffs&, double, double*) { return Vec3::Zero(); }
     template <class Normal>
     DEM_INLINE static double energy(const ContactGeometry&, const PairCoeffs&, const double*) { return 0.0; }
@@ -54,11 +50,10 @@ struct TangentialNone {
 struct TangentialHertzMindlin {
     static constexpr const char* name = "hertzMindlin";
     static constexpr int historySize = 3;
-    static constexpr bool rotatesHistory = true;  // h[0..2] rotated into the tangent plane first
 
-    template <class Normal, bool historyRotated = false>
+    template <class Normal>
     DEM_INLINE static Vec3 force(const ContactGeometry& g, const PairCoeffs& c, double fn, double* h) {
-        if constexpr (!historyRotated) detail::rotateIntoPlane(h, g.n);
+        detail::rotateIntoPlane(h, g.n);
         Vec3 xi(h[0] + g.vt.x() * g.dt, h[1] + g.vt.y() * g.dt, h[2] + g.vt.z() * g.dt);
         const double kt = Normal::tangentialStiffness(g, c);
         const double fc = c.mu * (fn > 0.0 ? fn : 0.0);
@@ -88,11 +83,10 @@ struct TangentialHertzMindlin {
 struct TangentialMindlinDeresiewicz {
     static constexpr const char* name = "mindlinDeresiewicz";
     static constexpr int historySize = 3;
-    static constexpr bool rotatesHistory = true;  // h[0..2] rotated into the tangent plane first
 
-    template <class Normal, bool historyRotated = false>
+    template <class Normal>
     DEM_INLINE static Vec3 force(const ContactGeometry& g, const PairCoeffs& c, double fn, double* h) {
-        if constexpr (!historyRotated) detail::rotateIntoPlane(h, g.n);
+        detail::rotateIntoPlane(h, g.n);
         Vec3 xi(h[0] + g.vt.x() * g.dt, h[1] + g.vt.y() * g.dt, h[2] + g.vt.z() * g.dt);
         const double fnp = fn > 0.0 ? fn : 0.0;
         const double fc = c.mu * fnp;
