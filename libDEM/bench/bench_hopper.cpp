@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
     std::printf("RESULT libdem N=%ld threads=%d static=%.4e discharge=%.4e flow=%.5f bytes_per_particle=%.0f "
                 "static_cpu=%.4e discharge_cpu=%.4e\n",
                 n, threads, rateStatic, rateDis, W, (peak - baseRss) * 1024 * 1024 / double(n),
-                rateStatic * tStatic / std::max(cpuStatic, 1e-300),
+                double(sys.size()) * double(staticSteps) / std::max(cpuStatic, 1e-300),
                 particleSteps / std::max(cpuDis, 1e-300));
     return 0;
 }
