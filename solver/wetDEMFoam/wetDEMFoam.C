@@ -104,6 +104,13 @@ int main(int argc, char *argv[])
             if (particleForces)
             {
                 particleForces->update(U, eps, K, Us);
+                // the explicit force on the fluid for this solve (virtual
+                // mass reaction of the last forces, cellPoint correction)
+                if (!particleForces->fluidForce().empty())
+                {
+                    fParticles.primitiveFieldRef() =
+                        particleForces->fluidForce()/rhoFluid.value();
+                }
             }
 
             epsf = fvc::interpolate(eps);
@@ -132,11 +139,6 @@ int main(int argc, char *argv[])
             if (particleForces)
             {
                 particleForces->setParticleForces(U, p, eps, K, Us, g.value());
-                if (!particleForces->fluidForce().empty())
-                {
-                    fParticles.primitiveFieldRef() =
-                        particleForces->fluidForce()/rhoFluid.value();
-                }
                 Info<< "coupling: momentum balance fluid/particles, relative "
                     << particleForces->momentumImbalance() << endl;
                 const std::string unstable(particleForces->dragInstability());

@@ -3,8 +3,10 @@
 #include "fvc.H"
 #include "zeroGradientFvPatchFields.H"
 #include "demPropertiesReader.H"
+#include "volPointInterpolation.H"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 namespace
@@ -84,6 +86,7 @@ Foam::wetDEM::particleCoupling::particleCoupling
     dict_(dict),
     kernel_(kernelType::centre),
     smoothLength_(0),
+    interpolation_(interpolationType::cell),
     dragName_(dict.getOrDefault<word>("drag", "DiFelice")),
     drag_(selectDragLaw(dragName_)),
     pressureGradient_(true),
@@ -99,7 +102,8 @@ Foam::wetDEM::particleCoupling::particleCoupling
     (
         dict,
         {
-            "type", "drag", "voidFraction", "smoothLength", "pressureGradient",
+            "type", "drag", "voidFraction", "smoothLength", "interpolation",
+            "pressureGradient",
             "viscousStress", "virtualMass", "Cvm"
         }
     );
@@ -124,6 +128,16 @@ Foam::wetDEM::particleCoupling::particleCoupling
     if (kernel_ == kernelType::smoothed)
     {
         smoothLength_ = getInRange(dict, "smoothLength", 0.1, 100);
+    }
+    const word interp(dict.getOrDefault<word>("interpolation", "cell"));
+    if (interp == "cell") interpolation_ = interpolationType::cell;
+    else if (interp == "cellPoint") interpolation_ = interpolationType::cellPoint;
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword interpolation = " << interp << " in " << dict.name()
+            << " is not valid. Valid choices are (cell cellPoint)"
+            << exit(FatalIOError);
     }
     const auto onOff = [&dict](const word& key, const word& deflt)
     {
@@ -172,6 +186,33 @@ Foam::wetDEM::particleCoupling::particleCoupling
             stencilRadius_ = max(stencilRadius_, stencil_.back().norm());
         }
     }
+}
+
+
+template<class Type>
+Foam::wetDEM::particleCoupling::sampler<Type>::sampler
+(
+    const particleCoupling& pc,
+    const GeometricField<Type, fvPatchField, volMesh>& f
+)
+:
+    pc_(pc),
+    f_(f)
+{
+    if (pc.cellPoint())
+    {
+        // the point values as interpolationCellPoint builds them
+        fp_ = volPointInterpolation::New(f.mesh()).interpolate(f);
+    }
+}
+
+
+template<class Type>
+Type Foam::wetDEM::particleCoupling::sampler<Type>::operator()(label i) const
+{
+    return fp_.valid()
+        ? pc_.interpolated(i, f_.primitiveField(), fp_().primitiveField())
+        : pc_.atParticle(i, f_.primitiveField());
 }
 
 
@@ -317,6 +358,23 @@ void Foam::wetDEM::particleCoupling::update
         start_[i + 1] = cells_.size();
     }
     cellOf_.swap(cellOf);
+    if (cellPoint())
+    {
+        // the tet of the particle's own cell that holds its centre
+        tet_.assign(N, tetWeight());
+        for (label i = 0; i < N; ++i)
+        {
+            const label c = cellOf_[P.id[i]];
+            if (c < 0) continue;
+            const cellPointWeight cpw
+            (
+                mesh_, point(P.x[i].x(), P.x[i].y(), P.x[i].z()), c
+            );
+            tet_[i].cell = c;
+            tet_[i].w = cpw.weights();
+            tet_[i].points = cpw.faceVertices();
+        }
+    }
     }
 
     // the centre kernel puts a whole particle into one cell: one that alone
@@ -402,21 +460,39 @@ void Foam::wetDEM::particleCoupling::update
     beta_.assign(N, 0);
     K.primitiveFieldRef() = 0;
     vectorField KUs(mesh_.nCells(), Zero);
+    const sampler<vector> UAt(*this, Uk);
+    const sampler<scalar> epsAt(*this, ek);
+    if (cellPoint())
+    {
+        epsAt_.assign(N, 1);
+        dU_.assign(N, Zero);
+        dragCorrection_.setSize(mesh_.nCells());
+        dragCorrection_ = Zero;
+    }
     for (label i = 0; i < N; ++i)
     {
         if (start_[i] == start_[i + 1])
         {
             continue;
         }
-        const vector Up(atParticle(i, Uk));
-        const scalar ep = atParticle(i, ek);
+        const vector Up(UAt(i));
+        const scalar ep = epsAt(i);
         const vector u(P.v[i].x(), P.v[i].y(), P.v[i].z());
         beta_[i] = drag_(2*P.radius[i], ep, mag(Up - u), rho_, mu_);
+        if (cellPoint())
+        {
+            epsAt_[i] = ep;
+            dU_[i] = Up - atParticle(i, Uk);
+        }
         for (label k = start_[i]; k < start_[i + 1]; ++k)
         {
             const label c = cells_[k];
             K[c] += beta_[i]*weights_[k]/V[c];
             KUs[c] += beta_[i]*weights_[k]/V[c]*u;
+            if (cellPoint())
+            {
+                dragCorrection_[c] -= beta_[i]*weights_[k]/V[c]*dU_[i];
+            }
         }
     }
     volVectorField KUsField
@@ -441,6 +517,47 @@ void Foam::wetDEM::particleCoupling::update
     }
     K.correctBoundaryConditions();
     Us.correctBoundaryConditions();
+    combineFluidForce();
+}
+
+
+void Foam::wetDEM::particleCoupling::combineFluidForce()
+{
+    // the explicit force on the fluid for the next solve: the virtual mass
+    // reaction and the cellPoint drag correction (Model B: the drag on the
+    // fluid is K/eps (U - Us), so the correction is divided by the
+    // particle's eps as its drag is)
+    fluidForce_.clear();
+    if (virtualMassReaction_.size())
+    {
+        fluidForce_ = virtualMassReaction_;
+    }
+    if (dragCorrection_.size())
+    {
+        vectorField corr(dragCorrection_);
+        if (!modelA_)
+        {
+            const dem::Particles& P = cloud_.system().particles();
+            const scalarField& V = mesh_.V();
+            corr = Zero;
+            for (label i = 0; i < label(P.size()) && i < label(dU_.size()); ++i)
+            {
+                for (label k = start_[i]; k < start_[i + 1]; ++k)
+                {
+                    const label c = cells_[k];
+                    corr[c] -= beta_[i]/epsAt_[i]*weights_[k]/V[c]*dU_[i];
+                }
+            }
+        }
+        if (fluidForce_.size())
+        {
+            fluidForce_ += corr;
+        }
+        else
+        {
+            fluidForce_.transfer(corr);
+        }
+    }
 }
 
 
@@ -479,8 +596,8 @@ void Foam::wetDEM::particleCoupling::setParticleForces
     {
         // DU/Dt = dU/dt + (U.grad)U, Euler in time
         tDUDt = (U - U.oldTime())/mesh_.time().deltaT() + (U & fvc::grad(U));
-        fluidForce_.setSize(mesh_.nCells());
-        fluidForce_ = Zero;
+        virtualMassReaction_.setSize(mesh_.nCells());
+        virtualMassReaction_ = Zero;
     }
     std::unordered_map<dem::GlobalId, vector> velocity;
     if (virtualMass_)
@@ -491,6 +608,12 @@ void Foam::wetDEM::particleCoupling::setParticleForces
     volVectorField Uk("Ukernel", U);
     volScalarField ek("epskernel", eps);
     mapWithKernel(Uk, ek);
+    // the fields at the particles, by the selected interpolation (U: the
+    // kernel value of the new flow plus the lagged dU_i, see the header)
+    const sampler<vector> gradpAt(*this, gradp);
+    std::unique_ptr<sampler<vector>> divTauAt, DUDtAt;
+    if (viscousStress_) divTauAt.reset(new sampler<vector>(*this, tDivTau()));
+    if (virtualMass_) DUDtAt.reset(new sampler<vector>(*this, tDUDt()));
 
     vector dragOnParticles(Zero);
     const scalar deltaT = mesh_.time().deltaTValue();
@@ -502,9 +625,12 @@ void Foam::wetDEM::particleCoupling::setParticleForces
             sys.setExternalForce(i, dem::Vec3::Zero());
             continue;
         }
-        const vector Up(atParticle(i, Uk));
-        const vector gp(atParticle(i, gradp));
-        const scalar ep = atParticle(i, ek);
+        const vector Up
+        (
+            cellPoint() ? atParticle(i, Uk) + dU_[i] : atParticle(i, Uk)
+        );
+        const vector gp(gradpAt(i));
+        const scalar ep = cellPoint() ? epsAt_[i] : atParticle(i, ek);
         const vector u(P.v[i].x(), P.v[i].y(), P.v[i].z());
         const scalar Vp = 4.0/3.0*dem::pi*std::pow(P.radius[i], 3);
         const scalar betaEff = modelA_ ? beta_[i] : beta_[i]/ep;
@@ -529,7 +655,7 @@ void Foam::wetDEM::particleCoupling::setParticleForces
         }
         if (viscousStress_)
         {
-            F += Vp*rho_*atParticle(i, tDivTau().primitiveField());
+            F += Vp*rho_*(*divTauAt)(i);
         }
         if (virtualMass_)
         {
@@ -553,11 +679,11 @@ void Foam::wetDEM::particleCoupling::setParticleForces
                     << exit(FatalError);
             }
             const vector Fvm =
-                Cvm_*rho_*Vp*(atParticle(i, tDUDt().primitiveField()) - dudt);
+                Cvm_*rho_*Vp*((*DUDtAt)(i) - dudt);
             F += Fvm;
             for (label k = start_[i]; k < start_[i + 1]; ++k)
             {
-                fluidForce_[cells_[k]] -= weights_[k]*Fvm/Vc[cells_[k]];
+                virtualMassReaction_[cells_[k]] -= weights_[k]*Fvm/Vc[cells_[k]];
             }
         }
         sys.setExternalForce(i, dem::Vec3(F.x(), F.y(), F.z()));
@@ -575,6 +701,10 @@ void Foam::wetDEM::particleCoupling::setParticleForces
     forAll(V, c)
     {
         fromFluid += V[c]*K[c]*(U[c] - Us[c]);
+    }
+    forAll(dragCorrection_, c)
+    {
+        fromFluid -= V[c]*dragCorrection_[c];
     }
     const scalar scale = max(mag(dragOnParticles), mag(fromFluid));
     lastImbalance_ = scale > VSMALL ? mag(dragOnParticles - fromFluid)/scale : 0;
@@ -631,6 +761,7 @@ void Foam::wetDEM::particleCoupling::report(Ostream& os, scalar deltaT) const
     {
         os  << " (length " << smoothLength_ << " diameters)";
     }
+    os  << ", fluid at the particle " << (cellPoint() ? "cellPoint" : "cell");
     os  << ", pressure gradient force " << (pressureGradient_ ? "on" : "off")
         << ", viscous stress force " << (viscousStress_ ? "on" : "off")
         << ", virtual mass ";

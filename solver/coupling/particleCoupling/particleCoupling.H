@@ -22,6 +22,28 @@ Description
        same weights both ways the momentum the fluid loses through K equals
        the drag the particles gain, to round-off (reported every step).
 
+    The fluid at the particle (keyword interpolation):
+      cell       the kernel-weighted cell values (above; the default)
+      cellPoint  U, eps and grad(p) (and the optional forces' fields)
+                 interpolated linearly to the particle's centre in the tet
+                 of its cell that holds it (OpenFOAM's cellPoint: the cell
+                 value and the three point values, volPointInterpolation),
+                 exact for a linear field. The drag law takes the
+                 interpolated U and eps. To keep the exchange balanced to
+                 round-off while K stays implicit in the fluid matrix, the
+                 particle's velocity is split: U_i = U_kernel,i (new flow)
+                 + dU_i, dU_i = U_interp,i - U_kernel,i from the flow at
+                 update() (before the fluid solve); the fluid gets
+                 -beta_i dU_i (mapped with the kernel weights) as an
+                 explicit force in that solve (fluidForce()). So the
+                 interpolation's correction lags the flow by one fluid step
+                 (exact in a steady flow), and the fluid receives exactly the
+                 drag the particles get. Stable: dU is the interpolation's
+                 smoothing less the cell value: a flow mode that the
+                 interpolation multiplies by q in [0, 1] changes per step
+                 by (a + K (1 - q))/(a + K), a = rho eps/deltaT, which is
+                 in (0, 1]: the explicit term does not amplify it.
+
     Optional forces (each off by default; off, nothing of it is computed):
       viscousStress  F = V_i (div tau)_i, tau = rho nu (grad U + grad U^T
                  - 2/3 div(U) I) the fluid's viscous stress (sign: the force
@@ -66,6 +88,7 @@ Usage
         type            particles;
         drag            SchillerNaumann; // SchillerNaumann | DiFelice | Gidaspow | KochHill | Beetstra
         voidFraction    centre;          // centre | divided | smoothed
+        interpolation   cell;            // cell | cellPoint: fluid at the particle
         smoothLength    3;               // smoothed: in particle diameters
         pressureGradient on;             // on | off (Model A)
         viscousStress   off;             // on | off (Model A)
@@ -83,6 +106,7 @@ Usage
 #include "demCloud.H"
 #include "dragLaws.H"
 #include "costSplit.H"
+#include "cellPointWeight.H"
 
 #include <string>
 #include <unordered_map>
@@ -98,6 +122,7 @@ class particleCoupling
 public:
 
     enum class kernelType { centre, divided, smoothed };
+    enum class interpolationType { cell, cellPoint };
 
 private:
 
@@ -106,6 +131,7 @@ private:
     const dictionary& dict_;
     kernelType kernel_;
     scalar smoothLength_;
+    interpolationType interpolation_;
     word dragName_;
     dragLaw drag_;
     bool pressureGradient_;
@@ -121,12 +147,30 @@ private:
     std::vector<label> start_, cells_;
     std::vector<scalar> weights_;
     std::vector<scalar> beta_;
+    //- cellPoint: each particle's tet and barycentric weights (current
+    //  index; -1 cell: not in the flow), the fluid fraction at it and the
+    //  lagged correction dU_i of its velocity (see above)
+    struct tetWeight
+    {
+        label cell = -1;
+        barycentric w;
+        triFace points;
+    };
+    std::vector<tetWeight> tet_;
+    std::vector<scalar> epsAt_;
+    std::vector<vector> dU_;
+    //- cellPoint: the fluid's share -beta_i dU_i per volume [N/m3]
+    //  (Model A convention, beta_i; empty for cell)
+    vectorField dragCorrection_;
     //- virtualMass: each particle's velocity at the last
     //  setParticleForces, by global id
     std::unordered_map<dem::GlobalId, vector> lastVelocity_;
     //- virtualMass: the DEM time of that call
     scalar lastDEMTime_ = 0;
     //- virtualMass: the reaction on the fluid [N/m3] (empty when off)
+    vectorField virtualMassReaction_;
+    //- The fluid's explicit force applied in the solve [N/m3] (empty when
+    //  neither virtualMass nor cellPoint is on)
     vectorField fluidForce_;
 
     //- Unit-sphere sub-points of the divided kernel
@@ -154,12 +198,40 @@ private:
     label locate(const point& x, label guess);
     //- Smallest distance from x to the face planes of cell c (inside > 0)
     scalar insideDistance(const point& x, label c) const;
+    //- fluidForce_ from the virtual mass reaction and the drag correction
+    void combineFluidForce();
     void smooth(volScalarField& f) const;
     void smooth(volVectorField& f) const;
     scalar meanDiameter() const;
 
     //- Cell fields as the particles see them (smoothed kernel: smoothed)
     void mapWithKernel(volVectorField& U, volScalarField& eps) const;
+
+    //- The cellPoint interpolate of a cell field (values f, point
+    //  values fp) at particle i's centre
+    template<class Type>
+    Type interpolated(label i, const UList<Type>& f, const UList<Type>& fp) const
+    {
+        const tetWeight& t = tet_[i];
+        return f[t.cell]*t.w[0] + fp[t.points[0]]*t.w[1]
+            + fp[t.points[1]]*t.w[2] + fp[t.points[2]]*t.w[3];
+    }
+
+    //- A cell field at each particle, by the selected interpolation
+    template<class Type>
+    class sampler
+    {
+        const particleCoupling& pc_;
+        const GeometricField<Type, fvPatchField, volMesh>& f_;
+        tmp<GeometricField<Type, pointPatchField, pointMesh>> fp_;
+    public:
+        sampler
+        (
+            const particleCoupling& pc,
+            const GeometricField<Type, fvPatchField, volMesh>& f
+        );
+        Type operator()(label i) const;
+    };
 
     //- The kernel-weighted value of a (mapped) cell field at particle i
     template<class Type>
@@ -216,9 +288,15 @@ public:
     //  deltaT > 2 tau.
     std::string dragInstability() const;
     label flooredCells() const { return floored_; }
-    //- The explicit force per volume on the fluid besides the drag
-    //  (the virtual mass reaction) [N/m3]; empty when no force has one
+    //- The explicit force per volume on the fluid besides the drag's K
+    //  (U - Us) [N/m3], for the next fluid solve: the virtual mass reaction
+    //  of the last setParticleForces and the cellPoint drag correction of
+    //  the last update; empty when no force has one
     const vectorField& fluidForce() const { return fluidForce_; }
+    bool cellPoint() const
+    {
+        return interpolation_ == interpolationType::cellPoint;
+    }
     scalar momentumImbalance() const { return lastImbalance_; }
     costSplit& cost() { return cost_; }
 };
