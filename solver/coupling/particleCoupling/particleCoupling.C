@@ -4,6 +4,7 @@
 #include "zeroGradientFvPatchFields.H"
 #include "demPropertiesReader.H"
 #include "volPointInterpolation.H"
+#include "polyMeshTetDecomposition.H"
 
 #include <cmath>
 #include <memory>
@@ -360,20 +361,51 @@ void Foam::wetDEM::particleCoupling::update
     cellOf_.swap(cellOf);
     if (cellPoint())
     {
-        // the tet of the particle's own cell that holds its centre
+        // the tet of the particle's own cell that holds its centre: the
+        // last one first, with cellPointWeight's test (barycentric
+        // coordinates >= -tol), else cellPointWeight's search of the cell
         tet_.assign(N, tetWeight());
+        std::unordered_map<dem::GlobalId, tetIndices> tetOf;
+        tetOf.reserve(N);
+        const scalar tol = cellPointWeight::tol;
         for (label i = 0; i < N; ++i)
         {
             const label c = cellOf_[P.id[i]];
             if (c < 0) continue;
-            const cellPointWeight cpw
-            (
-                mesh_, point(P.x[i].x(), P.x[i].y(), P.x[i].z()), c
-            );
-            tet_[i].cell = c;
-            tet_[i].w = cpw.weights();
-            tet_[i].points = cpw.faceVertices();
+            const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
+            tetWeight& t = tet_[i];
+            t.cell = c;
+            const auto it = tetOf_.find(P.id[i]);
+            if (it != tetOf_.end() && it->second.cell() == c)
+            {
+                const scalar det =
+                    it->second.tet(mesh_).pointToBarycentric(x, t.w);
+                if
+                (
+                    mag(det/mesh_.cellVolumes()[c]) > tol
+                 && t.w[0] + tol > 0 && t.w[1] + tol > 0
+                 && t.w[2] + tol > 0 && t.w[3] + tol > 0
+                )
+                {
+                    t.points = it->second.faceTriIs(mesh_);
+                    tetOf.emplace(P.id[i], it->second);
+                    continue;
+                }
+            }
+            const cellPointWeight cpw(mesh_, x, c);
+            t.w = cpw.weights();
+            t.points = cpw.faceVertices();
+            // the tet found: the one of the cell whose triangle cpw took
+            for (const tetIndices& ti : polyMeshTetDecomposition::cellTetIndices(mesh_, c))
+            {
+                if (ti.faceTriIs(mesh_) == t.points)
+                {
+                    tetOf.emplace(P.id[i], ti);
+                    break;
+                }
+            }
         }
+        tetOf_.swap(tetOf);
     }
     }
 

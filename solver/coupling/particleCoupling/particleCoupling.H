@@ -107,6 +107,7 @@ Usage
 #include "dragLaws.H"
 #include "costSplit.H"
 #include "cellPointWeight.H"
+#include "tetIndices.H"
 
 #include <string>
 #include <unordered_map>
@@ -157,6 +158,9 @@ private:
         triFace points;
     };
     std::vector<tetWeight> tet_;
+    //- cellPoint: the tet that held each particle at the last update, by
+    //  global id (tried first; a particle moves a fraction of a cell)
+    std::unordered_map<dem::GlobalId, tetIndices> tetOf_;
     std::vector<scalar> epsAt_;
     std::vector<vector> dU_;
     //- cellPoint: the fluid's share -beta_i dU_i per volume [N/m3]
