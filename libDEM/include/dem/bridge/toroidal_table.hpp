@@ -40,6 +40,8 @@ public:
     double force_within_range(double R, double gap, double volume, double sigma) const;
 
 private:
+    // phi() with cos and sin of the returned phi (the polish keeps them without further calls)
+    double phi_cos_sin(double R, double gap, double volume, double& c, double& s) const;
     double theta_;
     double cos_theta_, sin_theta_;
     Options opt_;
