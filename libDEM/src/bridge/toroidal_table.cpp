@@ -90,18 +90,17 @@ ToroidalTable::ToroidalTable(double theta, Options options)
 
 double ToroidalTable::phi(double R, double gap, double volume) const
 {
-    double c, s;
-    return phi_cos_sin(R, gap, volume, c, s);
-}
-
-double ToroidalTable::phi_cos_sin(double R, double gap, double volume, double& c, double& sn) const
-{
     if (!(volume > 0.0) || !(R > 0.0)) return -1.0;
     const double s = gap > 0.0 ? gap : 0.0;
+    const double sc = rupture_distance(volume / (R * R * R), theta_);  // in units of R
+    double c, sn;
+    return phi_cos_sin(R, s, volume, s / R / sc, c, sn);
+}
+
+double ToroidalTable::phi_cos_sin(double R, double s, double volume, double x, double& c, double& sn) const
+{
     const double v = volume / (R * R * R);
     const double hbar = s / R;
-    const double sc = rupture_distance(v, theta_);  // in units of R
-    const double x = hbar / sc;
     const double lnv = std::log(v);
     const double fy = (lnv - y0_) * dy_inv_;
     const double fx = x * dx_inv_;
@@ -146,10 +145,22 @@ double ToroidalTable::force(double R, double gap, double volume, double sigma) c
 
 double ToroidalTable::force_within_range(double R, double gap, double volume, double sigma) const
 {
-    if (!(volume > 0.0)) return 0.0;
+    if (!(volume > 0.0) || !(R > 0.0)) return 0.0;
     const double s = gap > 0.0 ? gap : 0.0;
+    return force_at(R, s, volume, sigma, s / R / rupture_distance(volume / (R * R * R), theta_));
+}
+
+double ToroidalTable::force_within_range(double R, double gap, double volume, double sigma, double rupture_gap) const
+{
+    if (!(volume > 0.0) || !(R > 0.0) || !(rupture_gap > 0.0)) return 0.0;
+    const double s = gap > 0.0 ? gap : 0.0;
+    return force_at(R, s, volume, sigma, s / rupture_gap);
+}
+
+double ToroidalTable::force_at(double R, double s, double volume, double sigma, double x) const
+{
     double c, sn;
-    const double p = phi_cos_sin(R, s, volume, c, sn);
+    const double p = phi_cos_sin(R, s, volume, x, c, sn);
     if (!(p > 0.0)) return 0.0;
     const UnitBridge b = unit_bridge(s / R, p, c, sn, cos_theta_, sin_theta_, theta_);
     if (!(b.rho2 > 0.0) || !(b.rho1 > 0.0)) return 0.0;

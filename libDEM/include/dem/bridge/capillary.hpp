@@ -24,6 +24,7 @@
 #include <string_view>
 
 #include "dem/types.hpp"
+#include "dem/bridge/toroidal_table.hpp"
 
 namespace dem::bridge {
 
@@ -151,11 +152,16 @@ double capillary_force_within_range(const CapillaryParams& p, double R, double g
 // capillary_force_within_range with cos(theta) supplied by the caller (the contact loop keeps it
 // per material pair instead of calling cos per bridge and step); the same expressions, so the
 // same bits. Inline for the closed forms; other models go through capillary_force.
+// rupture_gap: the bridge's s_c [m] if the caller keeps it (BridgeState::rupture_gap), 0: not
+// known; the toroidal table then takes its gap coordinate s/s_c from it (no cube root).
 inline double capillary_force_within_range(const CapillaryParams& p, double cos_theta, double R, double gap,
-                                           double volume)
+                                           double volume, double rupture_gap = 0.0)
 {
     const double s = gap > 0.0 ? gap : 0.0;
     switch (p.model) {
+        case CapillaryModel::Toroidal:
+            if (p.table && rupture_gap > 0.0) return p.table->force_within_range(R, gap, volume, p.surface_tension, rupture_gap);
+            return capillary_force_within_range(p, R, gap, volume);
         case CapillaryModel::Willett: {
             // Willett et al. (2000) eq. (12)-(13)
             const double S = 0.5 * s / std::sqrt(volume / R);

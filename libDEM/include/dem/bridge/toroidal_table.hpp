@@ -38,10 +38,16 @@ public:
     double force(double R, double gap, double volume, double sigma) const;
     // The same for a bridge known to be alive (gap < s_c): without the rupture test's cube root.
     double force_within_range(double R, double gap, double volume, double sigma) const;
+    // The same with the bridge's rupture distance s_c [m] (BridgeState::rupture_gap, Lian et al.
+    // 1993 for this contact angle) supplied by the caller: the table's gap coordinate s/s_c
+    // without the cube root. The polished result agrees with the other form to round-off.
+    double force_within_range(double R, double gap, double volume, double sigma, double rupture_gap) const;
 
 private:
-    // phi() with cos and sin of the returned phi (the polish keeps them without further calls)
-    double phi_cos_sin(double R, double gap, double volume, double& c, double& s) const;
+    // phi for gap s >= 0 and table coordinate x = s/s_c, with cos and sin of the returned phi
+    // (the polish keeps them without further calls); R, volume > 0
+    double phi_cos_sin(double R, double s, double volume, double x, double& c, double& sn) const;
+    double force_at(double R, double s, double volume, double sigma, double x) const;
     double theta_;
     double cos_theta_, sin_theta_;
     Options opt_;

@@ -63,7 +63,7 @@ inline WetSlotForce wet_slot_force(const WetContactParams& p, const BridgeState&
     const double Rjj = Rj > 0.0 ? Rj : std::numeric_limits<double>::infinity();
     const double R = effective_radius(Ri, Rjj);
     f.capillary = cos_theta == cos_theta
-                      ? capillary_force_within_range(p.capillary, cos_theta, R, gap, b.volume)
+                      ? capillary_force_within_range(p.capillary, cos_theta, R, gap, b.volume, b.rupture_gap)
                       : capillary_force_within_range(p.capillary, R, gap, b.volume);
     f.fn = -f.capillary;
     if (p.viscous.viscosity > 0.0) {
