@@ -163,7 +163,9 @@ inline double capillary_force_within_range(const CapillaryParams& p, double cos_
             if (p.table && rupture_gap > 0.0) return p.table->force_within_range(R, gap, volume, p.surface_tension, rupture_gap);
             return capillary_force_within_range(p, R, gap, volume);
         case CapillaryModel::Willett: {
-            // Willett et al. (2000) eq. (12)-(13)
+            // Willett et al. (2000) eq. (12)-(13); at contact (s = 0: S = 0, denominator exactly 1)
+            // the same bits without the square root and the divisions
+            if (s == 0.0) return 2.0 * pi * R * p.surface_tension * cos_theta;
             const double S = 0.5 * s / std::sqrt(volume / R);
             return 2.0 * pi * R * p.surface_tension * cos_theta / (1.0 + 2.1 * S + 10.0 * S * S);
         }
