@@ -6,6 +6,7 @@
 // each thread writes its own buffer and the buffers are summed in thread order
 // afterwards, so a run repeated with the same thread count gives the same bits
 // and 1 vs T threads differ by round-off only.
+#include "contact_network_kernel.hpp"
 #include "dem/contact/model_list.hpp"
 #include "state.hpp"
 
@@ -526,7 +527,8 @@ const KernelSet& kernelFor() {
     using Law = ContactLaw<N, T, R, A>;
     static const KernelSet k{N::name,          T::name,   R::name, A::name, Law::historySize,
                              Law::historyT + Law::historyR, A::enabled,
-                             &forcesKernel<Law>, &energyKernel<Law>, &A::range};
+                             &forcesKernel<Law>, &energyKernel<Law>, &A::range,
+                             &networkKernel<Law>};
     return k;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dem/contact/liquid_bridge.hpp"
+#include "dem/contact_network.hpp"
 #include "dem/system.hpp"
 
 #include <memory>
@@ -155,6 +156,9 @@ struct KernelSet {
     void (*forces)(System::State&);
     double (*elasticEnergy)(const System::State&);
     double (*range)(const PairCoeffs&, double, double);
+    // the contacts (whose contact point lies in the region, if one is given) with their forces
+    // (contact_network_kernel.hpp)
+    void (*network)(const System::State&, const Region*, std::vector<NetworkContact>&);
 };
 
 // Copies the SoA state into the packed gather array (parallel).

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "dem/bridge/liquid.hpp"
+#include "dem/contact_network.hpp"
 #include "dem/errors.hpp"
 #include "dem/insertion.hpp"
 #include "dem/material.hpp"
@@ -202,6 +203,10 @@ public:
     LiquidBalance liquidBalance() const;   // films + bridges + left [m^3]
     WetDiagnostics wetDiagnostics() const; // liquid balance, bridge counts, agglomerates, force/weight
     std::vector<ContactRecord> contacts() const;  // particle-particle pairs in contact (or alive)
+    // The contact network: every touching (or bridged) particle-particle and particle-wall contact
+    // whose contact point lies in `within` (all if null), with its normal, friction and bridge
+    // forces at the current configuration (dem/contact_network.hpp). Empty before the first step.
+    std::vector<NetworkContact> contactNetwork(const Region* within = nullptr) const;
     long neighbourBuilds() const;
     std::size_t neighbourPairs() const;
     const std::string& lawName() const;
