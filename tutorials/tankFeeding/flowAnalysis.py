@@ -5,6 +5,12 @@ by ./validate (and so by Allstudy's runs):
                    individual leaving times (postProcessing/dem/0/discharged.dat):
                    a gap between two leaving particles longer than archFactor
                    times the mean interval, and shorter than the blockage window
+  force network    at every arch event seen by the solver at the hole's
+                   entrance (demProperties contactNetwork): the statistics of
+                   the contact network above the hole
+                   (postProcessing/contactNetwork/0/archEvents.dat) against
+                   those of the flowing bed at the write times of the steady
+                   stage (networkStatistics.dat)
   flow pattern     from a particle frame in the middle of the steady stage:
                    the downward speed v of each particle in the bed against the
                    speed v_c of the particles above the hole (r < hole radius):
@@ -46,6 +52,51 @@ def arch_events(case, t_from, t_to, m_p_mean, w_mean, factor=10.0, window=0.1):
                 longest=float(ev.max()) if len(ev) else 0.0,
                 stalled=float(ev.sum() / span) if span > 0 else 0.0,
                 threshold=factor * mean_gap)
+
+
+# columns of archEvents.dat after (event, time, last crossing, threshold) and
+# of networkStatistics.dat after time (archMonitor.C)
+NETWORK_COLUMNS = ("contacts", "wall_contacts", "bridges", "mean_normal", "max_normal", "strong_share",
+                   "strong_fraction", "bridge_share", "particles")
+
+
+def _network_rows(path, skip):
+    rows = []
+    if not os.path.isfile(path):
+        return rows
+    for line in open(path):
+        if line.startswith("#") or not line.strip():
+            continue
+        f = line.split()
+        vals = [float(x) for x in f[skip:skip + len(NETWORK_COLUMNS)]]
+        r = dict(zip(("time",) + NETWORK_COLUMNS, [float(f[1] if skip == 4 else f[0])] + vals))
+        r.update(file=f[-1] if skip == 4 else None, gap_start=float(f[2]) if skip == 4 else None,
+                 crossings=float(f[1 + len(NETWORK_COLUMNS)]) if skip == 1 and len(f) > 1 + len(NETWORK_COLUMNS)
+                 else None)
+        rows.append(r)
+    return rows
+
+
+def arch_network(case, t_from, t_to):
+    """The solver's arch events and the network statistics: events (all and
+    between t_from and t_to), their mean statistics, and the flowing bed's at
+    the write times between t_from and t_to; None without contactNetwork."""
+    d = os.path.join(case, "postProcessing", "contactNetwork", "0")
+    path = os.path.join(d, "archEvents.dat")
+    if not os.path.isfile(path):
+        return None
+    ev = _network_rows(path, 4)
+    rows = _network_rows(os.path.join(d, "networkStatistics.dat"), 1)
+    flow = [r for r in rows if t_from <= r["time"] <= t_to and r["contacts"] > 0]
+    steady = [r for r in ev if t_from <= r["time"] <= t_to]
+
+    def mean(rows):
+        return {k: float(np.mean([r[k] for r in rows])) for k in NETWORK_COLUMNS} if rows else None
+    return dict(events=len(ev), steady_events=len(steady), files=sum(1 for r in ev if r["file"] != "-"),
+                rate=len(steady) / (t_to - t_from) if t_to > t_from else 0.0,
+                at_events=mean(steady), flowing=mean(flow), flowing_samples=len(flow),
+                first=ev[0]["time"] if ev else None,
+                crossings=[(r["time"], r["crossings"]) for r in rows if r["crossings"] is not None])
 
 
 def frame_at(case, t):

@@ -594,6 +594,10 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     });
     guarded(dict_, "keywords contactModel and timeStep", [&]{ system_.setup(); });
     restartIfPossible();
+    if (setup_.network.enabled)
+    {
+        arches_.reset(new archMonitor(mesh, setup_.network));
+    }
 
     const dem::TimeStepInfo ts = system_.timeStepInfo();
     Info<< "DEM time scales: dt " << ts.dt << " s = " << ts.fraction
@@ -752,7 +756,24 @@ void Foam::wetDEM::demCloud::evolve()
         Info<< "DEM: gate " << system_.walls().name(g.wall).c_str()
             << " opened at t = " << system_.time() << endl;
     }
-    if (n > 0)
+    const bool opened = std::all_of
+    (
+        gates_.begin(), gates_.end(), [](const gateState& o){ return o.open; }
+    );
+    if (n > 0 && arches_ && opened)
+    {
+        // step by step: the flow through the hole is followed at every step
+        // (the same steps as step(n))
+        guarded(dict_, "time step", [&]
+        {
+            for (long k = 0; k < n; ++k)
+            {
+                system_.step(1);
+                arches_->afterStep(system_);
+            }
+        }, false, stopReport());
+    }
+    else if (n > 0)
     {
         guarded(dict_, "time step", [&]{ system_.step(n); }, false, stopReport());
     }
@@ -812,6 +833,10 @@ void Foam::wetDEM::demCloud::write()
             writePVD();
         }
         writeDischarged();
+        if (arches_)
+        {
+            arches_->write(system_);
+        }
         mkDir(rt.timePath()/"dem");
         system_.writeCheckpoint(rt.timePath()/"dem"/"state.bin");
         lastWrite_ = rt.value();

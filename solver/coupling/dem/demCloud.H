@@ -29,6 +29,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "OFstream.H"
 #include "demPropertiesReader.H"
+#include "archMonitor.H"
 #include "dem/system.hpp"
 
 #include <functional>
@@ -52,6 +53,9 @@ class demCloud
     struct gateState { int wall; scalar openAt; bool open; };
     DynamicList<gateState> gates_;
     mutable bool stallReported_ = false;
+    //- Arch events and the contact network above the outlet (demProperties
+    //  contactNetwork; null without it)
+    std::unique_ptr<archMonitor> arches_;
 
     //- The .pvd series: (time, file relative to VTK/)
     DynamicList<std::pair<scalar, fileName>> pvd_;

@@ -251,7 +251,7 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         {
             "materials", "pairs", "contactModel", "timeStep", "skin", "walls",
             "outlets", "injections", "gates", "output", "threads", "maxOverlapRatio",
-            "liquid"
+            "liquid", "contactNetwork"
         }
     );
 
@@ -560,6 +560,32 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         s.tracerLayers = label(getInRange(o, "tracerLayers", 0, 20, &zero));
     }
 
+    if (dict.found("contactNetwork"))
+    {
+        const dictionary& c = dict.subDict("contactNetwork");
+        checkKeywords
+        (
+            c,
+            {
+                "region", "flowDisc", "archFactor", "rateWindow", "minCrossings",
+                "maxEvents"
+            }
+        );
+        demContactNetwork& n = s.network;
+        n.enabled = true;
+        n.region = readRegion(c.subDict("region"));
+        const dictionary& d = c.subDict("flowDisc");
+        checkKeywords(d, {"centre", "normal", "radius"});
+        n.discCentre = toVec3(getVector(d, "centre"));
+        n.discNormal = getUnit(d, "normal");
+        n.discRadius = getInRange(d, "radius", SMALL, GREAT);
+        const scalar f = 10, w = 0.05, m = 10, e = 200;
+        n.archFactor = getInRange(c, "archFactor", 1, 1e6, &f);
+        n.rateWindow = getInRange(c, "rateWindow", SMALL, GREAT, &w);
+        n.minCrossings = label(getInRange(c, "minCrossings", 2, 1e9, &m));
+        n.maxEvents = label(getInRange(c, "maxEvents", 0, 1e9, &e));
+    }
+
     readLiquid(dict, s);
     return s;
 }
@@ -694,6 +720,14 @@ void Foam::wetDEM::reportDemSetup(const demSetup& s, Ostream& os)
             << w.contactAngle*180/dem::pi << " deg, lubrication "
             << w.lubrication.c_str() << ", pendular limit: saturation "
             << w.pendular.max_saturation << " at porosity " << w.pendular.porosity << nl;
+    }
+    if (s.network.enabled)
+    {
+        const demContactNetwork& n = s.network;
+        os  << "    contactNetwork flow disc radius " << n.discRadius
+            << " m, arch event after archFactor " << n.archFactor
+            << " mean intervals (rateWindow " << n.rateWindow << " s, minCrossings "
+            << n.minCrossings << "), at most " << n.maxEvents << " networks written" << nl;
     }
     for (int i = 0; i < s.materials.size(); ++i)
     {

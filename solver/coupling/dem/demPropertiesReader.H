@@ -99,6 +99,27 @@ struct demInjection
     bool pack;
 };
 
+//- The contact network above an outlet and its arch events
+//  (demProperties contactNetwork; see archMonitor.H)
+struct demContactNetwork
+{
+    bool enabled = false;
+    //- Contacts whose contact point lies here are written
+    dem::Region region;
+    //- The flow is counted through this disc (centre, unit normal along
+    //  the flow's opposite - upwards for a hole below the bed - and radius)
+    dem::Vec3 discCentre = dem::Vec3::Zero(), discNormal = dem::Vec3::UnitZ();
+    scalar discRadius = 0;
+    //- An arch event: no particle through the disc for archFactor mean
+    //  intervals (the mean over the preceding rateWindow)
+    scalar archFactor = 10;
+    scalar rateWindow = 0.05;
+    //- Crossings within rateWindow needed before events are looked for
+    label minCrossings = 10;
+    //- Networks written at most (statistics are written for every event)
+    label maxEvents = 200;
+};
+
 //- Everything read from demProperties
 struct demSetup
 {
@@ -123,6 +144,7 @@ struct demSetup
     //  particles in n horizontal bands one mean diameter thick, at equal
     //  spacing through the bed's height, get the tags 1..n (0: none)
     label tracerLayers = 0;
+    demContactNetwork network;
 };
 
 //- Valid-keyword check: stop naming the unknown keyword and the valid ones
