@@ -45,16 +45,8 @@ inline double viscous_normal_coefficient(double Rstar, double gap, double eta, d
 inline double viscous_tangential_coefficient(double Rstar, double gap, double eta, double h_min)
 {
     const double h = std::max(gap, h_min);
-    // the last result per thread: the touching bridges of a bed (h = h_min) between spheres of
-    // one size share R*, so the logarithm is evaluated once for all of them (the same bits)
-    thread_local double lastR = -1.0, lastH = -1.0, lastEta = -1.0, lastC = 0.0;
-    if (Rstar == lastR && h == lastH && eta == lastEta) return lastC;
     const double bracket = (8.0 / 15.0) * std::log(Rstar / h) + 0.9588;
-    lastR = Rstar;
-    lastH = h;
-    lastEta = eta;
-    lastC = 6.0 * pi * eta * Rstar * std::max(0.0, bracket);
-    return lastC;
+    return 6.0 * pi * eta * Rstar * std::max(0.0, bracket);
 }
 
 // Viscous force on particle i (see the sign convention above).
