@@ -355,7 +355,9 @@ void forcesKernel(System::State& s) {
             // the reach beyond contact is needed for a particle's wall bridges only: without one, a
             // point beyond contact neither forms a bridge (that needs contact) nor keeps a history
             // (a query within R finds every contact; the cost of a query grows with its reach)
-            s.walls.query(X[i], Ri, bridged ? s.wallRange[MAT[i]] : 0.0, buf);
+            const Index it0 = s.wallItemStart[q];
+            s.walls.queryNear(X[i], Ri, bridged ? s.wallRange[MAT[i]] : 0.0, s.wallItems.data() + it0,
+                              static_cast<int>(s.wallItemStart[q + 1] - it0), buf);
             WallKey* keys = &s.wallKeys[static_cast<std::size_t>(q) * MW];
             double* wh = H > 0 ? &s.wallHist[static_cast<std::size_t>(q) * MW * H] : nullptr;
             const int oldCount = s.wallCount[q];

@@ -134,6 +134,8 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     s.active.clear();
     s.wallNear.clear();
     s.wallClear.clear();
+    s.wallItemStart.assign(1, 0);
+    s.wallItems.clear();
     s.wallCount.clear();
     s.wallKeys.clear();
     s.wallHist.clear();
@@ -363,6 +365,29 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                 s.wallClear.push_back(touchClear[i]);
             }
         const std::size_t nn = s.wallNear.size();
+        // the near-wall cache: what lies within reach + nearSkin now is all a near particle can
+        // touch (or bridge to) before the next build; a little more for the round-off of moved walls
+        {
+            std::vector<std::vector<WallNearItem>> items(nt);
+            std::vector<Index> count(nn + 1, 0);
+#pragma omp parallel num_threads(nt)
+            {
+                std::vector<WallNearItem>& mine = items[omp_get_thread_num()];
+#pragma omp for schedule(static)
+                for (std::size_t q = 0; q < nn; ++q) {
+                    const Index i = s.wallNear[q];
+                    const std::size_t before = mine.size();
+                    const double reach = p.radius[i] + s.wallRange[p.material[i]] + nearSkin * 1.01;
+                    s.walls.gatherNear(X[i], reach, mine);
+                    count[q + 1] = static_cast<Index>(mine.size() - before);
+                }
+            }
+            for (std::size_t q = 0; q < nn; ++q) count[q + 1] += count[q];
+            s.wallItemStart.swap(count);
+            s.wallItems.clear();
+            s.wallItems.reserve(static_cast<std::size_t>(s.wallItemStart[nn]));
+            for (const auto& v : items) s.wallItems.insert(s.wallItems.end(), v.begin(), v.end());  // thread order = q order
+        }
         s.wallCount.assign(nn, 0);
         s.wallKeys.assign(nn * MW, WallKey{-1, 0});
         s.wallHist.assign(nn * MW * H, 0.0);

@@ -107,6 +107,10 @@ struct System::State {
     std::vector<WallKey> wallKeys;  // maxWall per near particle
     std::vector<double> wallHist;   // maxWall * H per near particle
     std::vector<std::uint8_t> wallActive;
+    // near-wall cache: per near particle q the walls and mesh triangles within its reach at the
+    // build (wallItems[wallItemStart[q] .. wallItemStart[q+1]]); the force pass queries only those
+    std::vector<Index> wallItemStart;
+    std::vector<WallNearItem> wallItems;
     double wallDisp = 0.0;          // largest wall travel since the build
     // wall candidates: particles within candidateSkin of a wall at the last full wall query;
     // only they are queried at list builds (the full query is redone when the accumulated

@@ -63,12 +63,16 @@ inline Region closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, con
 // with bench_walls on the 20k-facet hopper: see the commit message).
 constexpr double kCellPerExtent = 0.5;
 
-struct Candidate {
+}  // namespace
+
+struct MeshWall::Candidate {
     std::int32_t tri;
     Region region;
     Vec3 q;
     double dist2;
 };
+
+namespace {
 
 struct CellKey {
     std::int64_t i, j, k;
@@ -330,8 +334,8 @@ bool MeshWall::featuresAdjacent(std::uint64_t a, std::uint64_t b) const {
     return false;
 }
 
-void MeshWall::query(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
-                     std::vector<WallContactPoint>& out) const {
+template <class Visit>
+void MeshWall::forEachGridTriangle(const Vec3& c, double reach, Visit&& visit) const {
     // Sphere box against the grid box.
     const Vec3 bmin = c.array() - reach, bmax = c.array() + reach;
     if ((bmax.array() < lo_.array()).any() || (bmin.array() > hi_.array()).any()) return;
@@ -340,19 +344,16 @@ void MeshWall::query(const Vec3& c, double reach, int wallId, int material, cons
     const int j0 = std::max(0, int(a.y())), j1 = std::min(ny_ - 1, int(b.y()));
     const int k0 = std::max(0, int(a.z())), k1 = std::min(nz_ - 1, int(b.z()));
 
-    // Scratch per thread: query() is const and called from OpenMP loops.
-    // A triangle listed in several cells is tested once: per-thread stamps
+    // Scratch per thread: the queries are const and called from OpenMP loops.
+    // A triangle listed in several cells is visited once: per-thread stamps
     // (generation counter) instead of sorting the gathered list.
-    thread_local std::vector<Candidate> cand;
     thread_local std::vector<std::uint32_t> stamp;
     thread_local std::uint32_t generation = 0;
-    cand.clear();
     if (stamp.size() < packed_.size()) stamp.resize(packed_.size(), 0);
     if (++generation == 0) {
         std::fill(stamp.begin(), stamp.end(), 0);
         generation = 1;
     }
-    const double reach2 = reach * reach;
     for (int k = k0; k <= k1; ++k)
         for (int j = j0; j <= j1; ++j)
             for (int i = i0; i <= i1; ++i) {
@@ -361,16 +362,60 @@ void MeshWall::query(const Vec3& c, double reach, int wallId, int material, cons
                     const std::int32_t t = cellTris_[std::size_t(p)];
                     if (stamp[std::size_t(t)] == generation) continue;
                     stamp[std::size_t(t)] = generation;
-                    const PackedTriangle& tr = packed_[std::size_t(t)];
-                    const double s = tr.n.dot(c - tr.a);
-                    if (s >= reach || s <= -reach) continue;
-                    Vec3 q;
-                    const Region reg = closestOnTriangle(c, tr.a, tr.b, tr.c, q);
-                    const double d2 = (c - q).squaredNorm();
-                    if (d2 >= reach2) continue;
-                    cand.push_back({t, reg, q, d2});
+                    visit(t);
                 }
             }
+}
+
+// The closest point of triangle t to c if it lies within reach (the candidate test of the queries).
+bool MeshWall::nearTriangle(const Vec3& c, double reach, const Vec3& a, const Vec3& b, const Vec3& cc, const Vec3& n,
+                         std::int32_t t, Candidate& out) {
+    const double s = n.dot(c - a);
+    if (s >= reach || s <= -reach) return false;
+    Vec3 q;
+    const Region reg = closestOnTriangle(c, a, b, cc, q);
+    const double d2 = (c - q).squaredNorm();
+    if (d2 >= reach * reach) return false;
+    out = {t, reg, q, d2};
+    return true;
+}
+
+void MeshWall::query(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
+                     std::vector<WallContactPoint>& out) const {
+    thread_local std::vector<Candidate> cand;
+    cand.clear();
+    forEachGridTriangle(c, reach, [&](std::int32_t t) {
+        const PackedTriangle& tr = packed_[std::size_t(t)];
+        Candidate cd;
+        if (nearTriangle(c, reach, tr.a, tr.b, tr.c, tr.n, t, cd)) cand.push_back(cd);
+    });
+    resolve(c, cand, wallId, material, velocity, out);
+}
+
+void MeshWall::trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const {
+    const std::size_t first = out.size();
+    forEachGridTriangle(c, reach, [&](std::int32_t t) {
+        const PackedTriangle& tr = packed_[std::size_t(t)];
+        Candidate cd;
+        if (nearTriangle(c, reach, tr.a, tr.b, tr.c, tr.n, t, cd)) out.push_back(t);
+    });
+    std::sort(out.begin() + std::ptrdiff_t(first), out.end());
+}
+
+void MeshWall::queryListed(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
+                           const std::int32_t* tris, int count, std::vector<WallContactPoint>& out) const {
+    thread_local std::vector<Candidate> cand;
+    cand.clear();
+    for (int m = 0; m < count; ++m) {
+        const PackedTriangle& tr = packed_[std::size_t(tris[m])];
+        Candidate cd;
+        if (nearTriangle(c, reach, tr.a, tr.b, tr.c, tr.n, tris[m], cd)) cand.push_back(cd);
+    }
+    resolve(c, cand, wallId, material, velocity, out);
+}
+
+void MeshWall::resolve(const Vec3& c, const std::vector<Candidate>& cand, int wallId, int material,
+                       const Vec3& velocity, std::vector<WallContactPoint>& out) const {
     if (cand.empty()) return;
 
     // Validity of edge and vertex results: every incident triangle must have
@@ -425,7 +470,11 @@ void MeshWall::query(const Vec3& c, double reach, int wallId, int material, cons
         }
         kept.push_back({feature, i});
     }
-    std::sort(kept.begin(), kept.end(), [](const Kept& x, const Kept& y) { return x.feature < y.feature; });
+    // by feature, then by triangle: the result does not depend on the order of the candidates
+    // (grid order in query(), list order in queryListed())
+    std::sort(kept.begin(), kept.end(), [&](const Kept& x, const Kept& y) {
+        return x.feature < y.feature || (x.feature == y.feature && cand[x.cand].tri < cand[y.cand].tri);
+    });
     const std::size_t first = out.size();
     for (const Kept& k : kept) {
         const Candidate& cd = cand[k.cand];

@@ -356,6 +356,64 @@ void WallSet::query(const Vec3& c, double r, double range, std::vector<WallConta
     }
 }
 
+void WallSet::gatherNear(const Vec3& c, double reach, std::vector<WallNearItem>& out) const {
+    thread_local std::vector<WallContactPoint> probe;
+    thread_local std::vector<std::int32_t> tris;
+    const int n = size();
+    for (int id = 0; id < n; ++id) {
+        const Wall& w = impl_->walls[std::size_t(id)];  // active or not: a wall switched on later is found
+        const Vec3 cb = c - w.displacement;
+        if (w.type == WallType::TriangleMesh) {
+            tris.clear();
+            impl_->meshes[std::size_t(w.mesh)]->trianglesNear(cb, reach, tris);
+            for (const std::int32_t t : tris) out.push_back({id, t});
+            continue;
+        }
+        probe.clear();
+        switch (w.type) {
+            case WallType::Plane: queryPlane(w, id, cb, 0.0, reach, probe); break;
+            case WallType::Cylinder:
+            case WallType::ConeFrustum: queryCone(w, id, cb, 0.0, reach, probe); break;
+            case WallType::Disc: queryDisc(w, id, cb, 0.0, reach, probe); break;
+            case WallType::TriangleMesh: break;
+        }
+        if (!probe.empty()) out.push_back({id, -1});
+    }
+}
+
+void WallSet::queryNear(const Vec3& c, double r, double range, const WallNearItem* items, int count,
+                        std::vector<WallContactPoint>& out) const {
+    const double reach = r + std::max(range, 0.0);
+    for (int m = 0; m < count;) {
+        const int id = items[m].wall;
+        int e = m + 1;
+        while (e < count && items[e].wall == id) ++e;
+        const Wall& w = impl_->walls[std::size_t(id)];
+        if (w.active) {
+            const std::size_t first = out.size();
+            const Vec3 cb = c - w.displacement;
+            switch (w.type) {
+                case WallType::Plane: queryPlane(w, id, cb, r, reach, out); break;
+                case WallType::Cylinder:
+                case WallType::ConeFrustum: queryCone(w, id, cb, r, reach, out); break;
+                case WallType::Disc: queryDisc(w, id, cb, r, reach, out); break;
+                case WallType::TriangleMesh: {
+                    thread_local std::vector<std::int32_t> tris;
+                    tris.clear();
+                    for (int k = m; k < e; ++k) tris.push_back(items[k].tri);
+                    impl_->meshes[std::size_t(w.mesh)]->queryListed(cb, reach, id, w.material, w.velocity, tris.data(),
+                                                                    int(tris.size()), out);
+                    break;
+                }
+            }
+            if (!w.displacement.isZero(0.0)) {
+                for (std::size_t k = first; k < out.size(); ++k) out[k].point += w.displacement;
+            }
+        }
+        m = e;
+    }
+}
+
 void WallSet::tessellate(int wall, std::vector<Vec3>& vertices, std::vector<std::int32_t>& triangles,
                          const TessellationOptions& options) const {
     const Wall& w = impl_->at(wall);

@@ -38,6 +38,13 @@ public:
     void query(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
                std::vector<WallContactPoint>& out) const;
 
+    // The triangles whose closest point to c is within reach, sorted by index (appended to out).
+    void trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const;
+    // query() over the listed triangles only, without the grid: the same contacts as query() when
+    // the list holds every triangle within reach (a list from trianglesNear() with a larger reach).
+    void queryListed(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
+                     const std::int32_t* tris, int count, std::vector<WallContactPoint>& out) const;
+
     bool featuresAdjacent(std::uint64_t a, std::uint64_t b) const;
 
     const std::vector<Vec3>& vertices() const { return vertices_; }
@@ -60,6 +67,15 @@ public:
     std::array<int, 3> gridSize() const { return {nx_, ny_, nz_}; }
 
 private:
+    struct Candidate;
+    // The closest point of triangle t to c, if within reach (the candidate test of the queries).
+    static bool nearTriangle(const Vec3& c, double reach, const Vec3& a, const Vec3& b, const Vec3& cc, const Vec3& n,
+                             std::int32_t t, Candidate& out);
+    template <class Visit>
+    void forEachGridTriangle(const Vec3& c, double reach, Visit&& visit) const;
+    void resolve(const Vec3& c, const std::vector<Candidate>& cand, int wallId, int material, const Vec3& velocity,
+                 std::vector<WallContactPoint>& out) const;
+
     std::vector<Vec3> vertices_;
     std::vector<std::int32_t> triangles_;
     std::vector<Vec3> normals_;                       // unit normal per triangle (vertex order)

@@ -71,6 +71,13 @@ struct WallContactPoint {
     std::uint64_t feature = 0;  // stable key of the touched feature within the wall
 };
 
+// One entry of a particle's near-wall cache: a wall, and for a triangle mesh one of its triangles
+// (tri = -1 for an analytic wall).
+struct WallNearItem {
+    int wall;
+    std::int32_t tri;
+};
+
 enum class WallType { Plane, Cylinder, ConeFrustum, Disc, TriangleMesh };
 
 // Name of a wall type ("plane", "cylinder", "coneFrustum", "disc", "triangleMesh").
@@ -144,6 +151,15 @@ public:
     // centre c and radius r whose distance is below r + range (range >= 0 lets
     // liquid bridges see walls they no longer touch). `out` is not cleared.
     void query(const Vec3& c, double r, double range, std::vector<WallContactPoint>& out) const;
+
+    // The walls (for triangle meshes: the triangles) with a point within `reach` of c, active or
+    // not, in wall order (appended to out): the near-wall cache of a particle, gathered at a
+    // neighbour-list build. queryNear() over such a cache gives the same points as query() as long
+    // as every wall point within r + range is in it (the cache's reach covers the travel allowed
+    // until the next build).
+    void gatherNear(const Vec3& c, double reach, std::vector<WallNearItem>& out) const;
+    void queryNear(const Vec3& c, double r, double range, const WallNearItem* items, int count,
+                   std::vector<WallContactPoint>& out) const;
 
     // Triangulated surface of `wall` at its current position, appended to the
     // arrays (triangle indices refer to `vertices`, offset included).
