@@ -8,12 +8,14 @@
 // and 1 vs T threads differ by round-off only.
 #include "contact_network_kernel.hpp"
 #include "dem/contact/model_list.hpp"
+#include "pair_batch.hpp"
 #include "state.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace dem {
 
@@ -27,8 +29,15 @@ namespace {
 // by the same expression as in the one-pair loop it replaced (Law::evaluate per pair), and forces
 // are accumulated in the same order (F[j] at once, F[i] at the end of its row), so the results
 // are bitwise the same.
-constexpr int kBatch = 64;
 constexpr Index kPrefetch = 12;  // list pairs ahead
+
+// The dry laws whose touching contacts pass 3 evaluates lane by lane in one vectorised loop
+// (dryContactsVector): Hertz or linear normal force, incremental Hertz-Mindlin tangential
+// force, no rolling resistance, no adhesion - the common scene. Other laws take the slot path.
+template <class Law>
+constexpr bool kVectorPass3 = !Law::Adhesion::enabled && std::is_same_v<typename Law::Rolling, RollingNone> &&
+                              std::is_same_v<typename Law::Tangential, TangentialHertzMindlin>;
+
 
 // Shared by the pair loop's touching and bridged branches.
 // The relative motion at the contact point and the pair's per-particle data; returns the lever
@@ -73,13 +82,7 @@ DEM_INLINE void addPairForce(const ContactGeometry& g, const ContactForce& cf, d
     Tj -= cf.mroll + cj * nxt;
 }
 
-struct PairBatch {
-    alignas(64) double dx[kBatch], dy[kBatch], dz[kBatch], d2[kBatch], rs[kBatch], ms[kBatch], rr[kBatch];
-    alignas(64) double nx[kBatch], ny[kBatch], nz[kBatch], delta[kBatch], reff[kBatch], meff[kBatch], a[kBatch],
-        ds[kBatch];
-    Index i[kBatch], j[kBatch], k[kBatch];
-    int n = 0;
-};
+
 
 
 // Wet laws (an adhesion slot with state, liquid bridges): pass 1 also keeps the pairs that are
@@ -105,6 +108,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     double* hist = s.hist.data();
     std::uint8_t* act = s.active.data();
     PairBatch b;
+    [[maybe_unused]] DryLanes L;
     Index row = -1;  // row whose F[i], T[i] sums are open
     Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
     long ncl = 0;
@@ -141,6 +145,68 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             const double a = std::sqrt(reff * std::max(delta, 0.0));
             b.a[m] = a;
             b.ds[m] = NL::dampingScaleOf(meff, a);
+        }
+        if constexpr (kVectorPass3<Law>) {
+            // pass 3 vectorised: gather, evaluate all lanes at once, then accumulate in list order
+            for (int m = 0; m < n; ++m) {
+                const HotParticle& hi = HP[b.i[m]];
+                const HotParticle& hj = HP[b.j[m]];
+                L.vx[m] = hi.v.x() - hj.v.x();
+                L.vy[m] = hi.v.y() - hj.v.y();
+                L.vz[m] = hi.v.z() - hj.v.z();
+                L.wix[m] = hi.w.x();
+                L.wiy[m] = hi.w.y();
+                L.wiz[m] = hi.w.z();
+                L.wjx[m] = hj.w.x();
+                L.wjy[m] = hj.w.y();
+                L.wjz[m] = hj.w.z();
+                L.ri[m] = hi.r;
+                L.rj[m] = hj.r;
+                const double* h = hist + static_cast<std::ptrdiff_t>(b.k[m]) * H;
+                L.h0[m] = h[0];
+                L.h1[m] = h[1];
+                L.h2[m] = h[2];
+                const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
+                if constexpr (NL::kind == NormalKind::Hertz) {
+                    L.kn[m] = c.kHertz;
+                    L.kt[m] = 8.0 * c.Gstar;
+                } else {
+                    L.kn[m] = c.kn;
+                    L.kt[m] = c.kt;
+                }
+                L.mu[m] = c.mu;
+                L.cn[m] = c.cn;
+                L.cnS[m] = c.cnScale;
+                L.ct[m] = c.ct;
+                L.ctS[m] = c.ctScale;
+                L.clip[m] = c.clipNormal ? 1.0 : 0.0;
+            }
+            dryContactLanes<NL::kind>(b, L, n, dt);
+            for (int m = 0; m < n; ++m) {
+                const Index i = b.i[m], j = b.j[m], k = b.k[m];
+                if (i != row) {
+                    flushRow();
+                    row = i;
+                }
+                if (!(b.delta[m] > 0.0)) {  // d rounded up to R_i + R_j: not touching (as evaluate)
+                    releasePair<H>(act, hist, k);
+                    continue;
+                }
+                double* h = hist + static_cast<std::ptrdiff_t>(k) * H;
+                h[0] = L.h0[m];
+                h[1] = L.h1[m];
+                h[2] = L.h2[m];
+                act[k] = 1;
+                const Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
+                Fi += fc;
+                F[j] -= fc;
+                Ti += Vec3(L.tix[m], L.tiy[m], L.tiz[m]);
+                T[j] -= Vec3(L.tjx[m], L.tjy[m], L.tjz[m]);
+                ++ncl;
+                mr = std::max(mr, b.delta[m] / std::min(L.ri[m], L.rj[m]));
+            }
+            b.n = 0;
+            return;
         }
         // pass 3: the slots, contact by contact in list order
         for (int m = 0; m < n; ++m) {

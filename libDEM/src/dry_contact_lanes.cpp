@@ -1,0 +1,106 @@
+// Pass 3 of the particle-particle loop for the common dry law, vectorised over the contacts of a
+// batch. This file is compiled with -fno-trapping-math (CMakeLists.txt): with GCC's default
+// -ftrapping-math a select between a product and its operand is not if-converted (the product
+// could raise an exception the branch would not) and the loop stays scalar. Without trapping math
+// every lane computes both sides of each select, so every division and square root gets an
+// operand that cannot raise FE_DIVBYZERO or FE_INVALID (OpenFOAM traps both): see below.
+#include "pair_batch.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace dem {
+
+
+// The slot path (Law::evaluateTouching with NormalHertz/NormalLinear, TangentialHertzMindlin,
+// RollingNone, then addPairForce) written lane-wise without branches: every operation is the one
+// the slot functions perform, in the same order (Eigen's 3-vector dot and squared norm sum left to
+// right, (a0 b0 + a1 b1) + a2 b2; no contraction, -ffp-contract=off), so each lane gets the slot
+// path's bits (see kTiny for the one exception). Branches become selects; a division or square
+// root whose result a select drops gets an operand > 0, so no lane raises FE_DIVBYZERO or
+// FE_INVALID (OpenFOAM traps both; tests/test_contact_lanes.cpp checks the flags).
+// Added to the operand of a division or square root whose result a select may drop, so that the
+// operand is > 0 in every lane: y + kTiny is y (the same bits) for every y >= 2^53 DBL_MIN ~ 2e-292,
+// i.e. for tangential displacements and forces above ~1e-146 (m, N); below that a lane may differ
+// from the slot path in the last bits. Written as a select instead (c ? y : 1), GCC splits the
+// division into one per branch, and without trapping math computes x / 0 in the lanes where y = 0.
+constexpr double kTiny = std::numeric_limits<double>::min();
+
+template <NormalKind K>
+void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt) {
+#pragma omp simd
+    for (int m = 0; m < n; ++m) {
+        const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
+        const double delta = b.delta[m], a = b.a[m], ds = b.ds[m];
+        const double ci = L.ri[m] - 0.5 * delta, cj = L.rj[m] - 0.5 * delta;
+        // vrel = v_i - v_j - (c_i w_i + c_j w_j) x n
+        const double ux = ci * L.wix[m] + cj * L.wjx[m], uy = ci * L.wiy[m] + cj * L.wjy[m],
+                     uz = ci * L.wiz[m] + cj * L.wjz[m];
+        const double vrx = L.vx[m] - (uy * nz - uz * ny);
+        const double vry = L.vy[m] - (uz * nx - ux * nz);
+        const double vrz = L.vz[m] - (ux * ny - uy * nx);
+        const double vn = (vrx * nx + vry * ny) + vrz * nz;
+        const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
+        // normal force (NormalHertz/NormalLinear::force)
+        double fe;
+        if constexpr (K == NormalKind::Hertz) fe = L.kn[m] * a * delta;
+        else fe = L.kn[m] * delta;
+        const double cnv = L.cn[m] + L.cnS[m] * ds;
+        double fn = fe - cnv * vn;
+        fn = ((L.clip[m] != 0.0) & (fn < 0.0)) ? 0.0 : fn;
+        // tangential history into the current tangent plane (detail::rotateIntoPlane)
+        const double x0 = L.h0[m], y0 = L.h1[m], z0 = L.h2[m];
+        const double l2 = (x0 * x0 + y0 * y0) + z0 * z0;
+        const double sd = (x0 * nx + y0 * ny) + z0 * nz;
+        double px = x0 - sd * nx, py = y0 - sd * ny, pz = z0 - sd * nz;
+        const double p2 = (px * px + py * py) + pz * pz;
+        const double sc = std::sqrt(l2 / (p2 + kTiny));
+        px = p2 > 0.0 ? px * sc : px;
+        py = p2 > 0.0 ? py * sc : py;
+        pz = p2 > 0.0 ? pz * sc : pz;
+        const bool keep = l2 == 0.0;
+        // TangentialHertzMindlin::force
+        double xx = (keep ? x0 : px) + vtx * dt, xy = (keep ? y0 : py) + vty * dt, xz = (keep ? z0 : pz) + vtz * dt;
+        double kt;
+        if constexpr (K == NormalKind::Hertz) kt = L.kt[m] * a;  // 8 G* a, with 8 G* gathered
+        else kt = L.kt[m];
+        const double fc = L.mu[m] * (fn > 0.0 ? fn : 0.0);
+        const double sx = -kt * xx, sy = -kt * xy, sz = -kt * xz;
+        const double fs2 = (sx * sx + sy * sy) + sz * sz;
+        const bool slide = fs2 > fc * fc;
+        const double r = fc / std::sqrt(fs2 + kTiny);
+        const double ctv = L.ct[m] + L.ctS[m] * ds;
+        double tx = sx - ctv * vtx, ty = sy - ctv * vty, tz = sz - ctv * vtz;
+        const double f2 = (tx * tx + ty * ty) + tz * tz;
+        const bool cap = f2 > fc * fc;
+        const double rc = fc / std::sqrt(f2 + kTiny);
+        tx = cap ? tx * rc : tx;
+        ty = cap ? ty * rc : ty;
+        tz = cap ? tz * rc : tz;
+        tx = slide ? sx * r : tx;
+        ty = slide ? sy * r : ty;
+        tz = slide ? sz * r : tz;
+        xx = slide ? xx * r : xx;
+        xy = slide ? xy * r : xy;
+        xz = slide ? xz * r : xz;
+        L.h0[m] = xx;
+        L.h1[m] = xy;
+        L.h2[m] = xz;
+        // addPairForce: f = fn n + ft, (n x ft), torques 0 - c_i (n x ft) and 0 + c_j (n x ft)
+        L.fx[m] = fn * nx + tx;
+        L.fy[m] = fn * ny + ty;
+        L.fz[m] = fn * nz + tz;
+        const double qx = ny * tz - nz * ty, qy = nz * tx - nx * tz, qz = nx * ty - ny * tx;
+        L.tix[m] = 0.0 - ci * qx;
+        L.tiy[m] = 0.0 - ci * qy;
+        L.tiz[m] = 0.0 - ci * qz;
+        L.tjx[m] = 0.0 + cj * qx;
+        L.tjy[m] = 0.0 + cj * qy;
+        L.tjz[m] = 0.0 + cj * qz;
+    }
+}
+
+template void dryContactLanes<NormalKind::Hertz>(const PairBatch&, DryLanes&, int, double);
+template void dryContactLanes<NormalKind::Linear>(const PairBatch&, DryLanes&, int, double);
+
+}  // namespace dem
