@@ -392,14 +392,19 @@ void MeshWall::query(const Vec3& c, double reach, int wallId, int material, cons
     resolve(c, cand, wallId, material, velocity, out);
 }
 
-void MeshWall::trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const {
+double MeshWall::trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const {
     const std::size_t first = out.size();
+    double d2min = std::numeric_limits<double>::infinity();
     forEachGridTriangle(c, reach, [&](std::int32_t t) {
         const PackedTriangle& tr = packed_[std::size_t(t)];
         Candidate cd;
-        if (nearTriangle(c, reach, tr.a, tr.b, tr.c, tr.n, t, cd)) out.push_back(t);
+        if (nearTriangle(c, reach, tr.a, tr.b, tr.c, tr.n, t, cd)) {
+            out.push_back(t);
+            d2min = std::min(d2min, cd.dist2);
+        }
     });
     std::sort(out.begin() + std::ptrdiff_t(first), out.end());
+    return std::sqrt(d2min);
 }
 
 void MeshWall::queryListed(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,

@@ -7,6 +7,7 @@
 #include "dem/walls/triangle_mesh.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 
@@ -356,29 +357,35 @@ void WallSet::query(const Vec3& c, double r, double range, std::vector<WallConta
     }
 }
 
-void WallSet::gatherNear(const Vec3& c, double reach, std::vector<WallNearItem>& out) const {
+double WallSet::gatherNear(const Vec3& c, double reach, std::vector<WallNearItem>& out) const {
     thread_local std::vector<WallContactPoint> probe;
     thread_local std::vector<std::int32_t> tris;
+    double nearest = std::numeric_limits<double>::infinity();
     const int n = size();
     for (int id = 0; id < n; ++id) {
-        const Wall& w = impl_->walls[std::size_t(id)];  // active or not: a wall switched on later is found
+        const Wall& w = impl_->walls[std::size_t(id)];
+        if (!w.active) continue;  // switching a wall on forces a list build (System::step)
         const Vec3 cb = c - w.displacement;
         if (w.type == WallType::TriangleMesh) {
             tris.clear();
-            impl_->meshes[std::size_t(w.mesh)]->trianglesNear(cb, reach, tris);
+            nearest = std::min(nearest, impl_->meshes[std::size_t(w.mesh)]->trianglesNear(cb, reach, tris));
             for (const std::int32_t t : tris) out.push_back({id, t});
             continue;
         }
+        // r = reach: also a centre up to reach behind a plane (a one-sided wall) is in the cache
         probe.clear();
         switch (w.type) {
-            case WallType::Plane: queryPlane(w, id, cb, 0.0, reach, probe); break;
+            case WallType::Plane: queryPlane(w, id, cb, reach, reach, probe); break;
             case WallType::Cylinder:
-            case WallType::ConeFrustum: queryCone(w, id, cb, 0.0, reach, probe); break;
-            case WallType::Disc: queryDisc(w, id, cb, 0.0, reach, probe); break;
+            case WallType::ConeFrustum: queryCone(w, id, cb, reach, reach, probe); break;
+            case WallType::Disc: queryDisc(w, id, cb, reach, reach, probe); break;
             case WallType::TriangleMesh: break;
         }
-        if (!probe.empty()) out.push_back({id, -1});
+        if (probe.empty()) continue;
+        out.push_back({id, -1});
+        for (const WallContactPoint& pt : probe) nearest = std::min(nearest, pt.distance);
     }
+    return nearest;
 }
 
 void WallSet::queryNear(const Vec3& c, double r, double range, const WallNearItem* items, int count,

@@ -38,8 +38,9 @@ public:
     void query(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
                std::vector<WallContactPoint>& out) const;
 
-    // The triangles whose closest point to c is within reach, sorted by index (appended to out).
-    void trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const;
+    // The triangles whose closest point to c is within reach, sorted by index (appended to out);
+    // returns the distance to the nearest of them (infinity if none).
+    double trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const;
     // query() over the listed triangles only, without the grid: the same contacts as query() when
     // the list holds every triangle within reach (a list from trianglesNear() with a larger reach).
     void queryListed(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,

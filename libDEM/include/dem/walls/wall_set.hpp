@@ -152,12 +152,13 @@ public:
     // liquid bridges see walls they no longer touch). `out` is not cleared.
     void query(const Vec3& c, double r, double range, std::vector<WallContactPoint>& out) const;
 
-    // The walls (for triangle meshes: the triangles) with a point within `reach` of c, active or
-    // not, in wall order (appended to out): the near-wall cache of a particle, gathered at a
-    // neighbour-list build. queryNear() over such a cache gives the same points as query() as long
-    // as every wall point within r + range is in it (the cache's reach covers the travel allowed
-    // until the next build).
-    void gatherNear(const Vec3& c, double reach, std::vector<WallNearItem>& out) const;
+    // The active walls (for triangle meshes: the triangles) with a point within `reach` of c, in
+    // wall order (appended to out): the near-wall cache of a particle, gathered at a neighbour-list
+    // build; returns the distance from c to the nearest of those points (infinity if none; signed
+    // for planes and discs: negative behind them). queryNear() over such a cache gives the same
+    // points as query() as long as every wall point within r + range is in it (the cache's reach
+    // covers the travel allowed until the next build; switching a wall on forces a build).
+    double gatherNear(const Vec3& c, double reach, std::vector<WallNearItem>& out) const;
     void queryNear(const Vec3& c, double r, double range, const WallNearItem* items, int count,
                    std::vector<WallContactPoint>& out) const;
 
