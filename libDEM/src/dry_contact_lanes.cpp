@@ -3,7 +3,7 @@
 // -ftrapping-math a select between a product and its operand is not if-converted (the product
 // could raise an exception the branch would not) and the loop stays scalar. Without trapping math
 // every lane computes both sides of each select, so every division and square root gets an
-// operand that cannot raise FE_DIVBYZERO or FE_INVALID (OpenFOAM traps both): see below.
+// operand that cannot raise FE_DIVBYZERO or FE_INVALID (OpenFOAM traps both): see kTiny.
 #include "pair_batch.hpp"
 
 #include <cmath>
@@ -11,6 +11,12 @@
 
 namespace dem {
 
+// Added to the operand of a division or square root whose result a select may drop, so that the
+// operand is > 0 in every lane: y + kTiny is y (the same bits) for every y >= 2^53 DBL_MIN ~ 2e-292,
+// i.e. for tangential displacements and forces above ~1e-146 (m, N); below that a lane may differ
+// from the slot path in the last bits. Written as a select instead (c ? y : 1), GCC splits the
+// division into one per branch, and without trapping math computes x / 0 in the lanes where y = 0.
+constexpr double kTiny = std::numeric_limits<double>::min();
 
 // The slot path (Law::evaluateTouching with NormalHertz/NormalLinear, TangentialHertzMindlin,
 // RollingNone, then addPairForce) written lane-wise without branches: every operation is the one
@@ -19,13 +25,6 @@ namespace dem {
 // path's bits (see kTiny for the one exception). Branches become selects; a division or square
 // root whose result a select drops gets an operand > 0, so no lane raises FE_DIVBYZERO or
 // FE_INVALID (OpenFOAM traps both; tests/test_contact_lanes.cpp checks the flags).
-// Added to the operand of a division or square root whose result a select may drop, so that the
-// operand is > 0 in every lane: y + kTiny is y (the same bits) for every y >= 2^53 DBL_MIN ~ 2e-292,
-// i.e. for tangential displacements and forces above ~1e-146 (m, N); below that a lane may differ
-// from the slot path in the last bits. Written as a select instead (c ? y : 1), GCC splits the
-// division into one per branch, and without trapping math computes x / 0 in the lanes where y = 0.
-constexpr double kTiny = std::numeric_limits<double>::min();
-
 template <NormalKind K>
 void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt) {
 #pragma omp simd

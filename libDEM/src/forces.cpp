@@ -32,12 +32,11 @@ namespace {
 constexpr Index kPrefetch = 12;  // list pairs ahead
 
 // The dry laws whose touching contacts pass 3 evaluates lane by lane in one vectorised loop
-// (dryContactsVector): Hertz or linear normal force, incremental Hertz-Mindlin tangential
+// (dryContactLanes): Hertz or linear normal force, incremental Hertz-Mindlin tangential
 // force, no rolling resistance, no adhesion - the common scene. Other laws take the slot path.
 template <class Law>
 constexpr bool kVectorPass3 = !Law::Adhesion::enabled && std::is_same_v<typename Law::Rolling, RollingNone> &&
                               std::is_same_v<typename Law::Tangential, TangentialHertzMindlin>;
-
 
 // Shared by the pair loop's touching and bridged branches.
 // The relative motion at the contact point and the pair's per-particle data; returns the lever
@@ -81,9 +80,6 @@ DEM_INLINE void addPairForce(const ContactGeometry& g, const ContactForce& cf, d
     Ti += cf.mroll - ci * nxt;
     Tj -= cf.mroll + cj * nxt;
 }
-
-
-
 
 // Wet laws (an adhesion slot with state, liquid bridges): pass 1 also keeps the pairs that are
 // not touching but hold a bridge (adhesion history > 0: the slot's apply() adds its force), pass 3
@@ -166,20 +162,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 L.h0[m] = h[0];
                 L.h1[m] = h[1];
                 L.h2[m] = h[2];
-                const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
-                if constexpr (NL::kind == NormalKind::Hertz) {
-                    L.kn[m] = c.kHertz;
-                    L.kt[m] = 8.0 * c.Gstar;
-                } else {
-                    L.kn[m] = c.kn;
-                    L.kt[m] = c.kt;
-                }
-                L.mu[m] = c.mu;
-                L.cn[m] = c.cn;
-                L.cnS[m] = c.cnScale;
-                L.ct[m] = c.ct;
-                L.ctS[m] = c.ctScale;
-                L.clip[m] = c.clipNormal ? 1.0 : 0.0;
+                setLaneCoefficients<NL::kind>(L, m, C[hi.mat * nMat + hj.mat]);
             }
             dryContactLanes<NL::kind>(b, L, n, dt);
             for (int m = 0; m < n; ++m) {

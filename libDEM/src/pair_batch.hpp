@@ -29,6 +29,25 @@ struct DryLanes {
     alignas(64) double tjx[kBatch], tjy[kBatch], tjz[kBatch];     // subtracted from the torque on j
 };
 
+// The pair coefficients lane m reads: k_n is 4/3 E* (Hertz) or the linear k_n, k_t is 8 G* (Hertz,
+// times a in the lane) or the linear k_t.
+template <NormalKind K>
+inline void setLaneCoefficients(DryLanes& L, int m, const PairCoeffs& c) {
+    if constexpr (K == NormalKind::Hertz) {
+        L.kn[m] = c.kHertz;
+        L.kt[m] = 8.0 * c.Gstar;
+    } else {
+        L.kn[m] = c.kn;
+        L.kt[m] = c.kt;
+    }
+    L.mu[m] = c.mu;
+    L.cn[m] = c.cn;
+    L.cnS[m] = c.cnScale;
+    L.ct[m] = c.ct;
+    L.ctS[m] = c.ctScale;
+    L.clip[m] = c.clipNormal ? 1.0 : 0.0;
+}
+
 // Pass 3 of the dry Hertz/linear + Hertz-Mindlin law for lanes 0..n-1 (dry_contact_lanes.cpp).
 template <NormalKind K>
 void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt);

@@ -82,14 +82,8 @@ void compareLanes(NormalKind kind, unsigned seed, bool clip) {
         L.h0[m] = h.x();
         L.h1[m] = h.y();
         L.h2[m] = h.z();
-        L.kn[m] = kind == NormalKind::Hertz ? c.kHertz : c.kn;
-        L.kt[m] = kind == NormalKind::Hertz ? 8.0 * c.Gstar : c.kt;
-        L.mu[m] = c.mu;
-        L.cn[m] = c.cn;
-        L.cnS[m] = c.cnScale;
-        L.ct[m] = c.ct;
-        L.ctS[m] = c.ctScale;
-        L.clip[m] = c.clipNormal ? 1.0 : 0.0;
+        if (kind == NormalKind::Hertz) setLaneCoefficients<NormalKind::Hertz>(L, m, c);
+        else setLaneCoefficients<NormalKind::Linear>(L, m, c);
 
         // the slot path, as the pair loop of forces.cpp runs it
         ContactGeometry g;

@@ -368,12 +368,12 @@ void MeshWall::forEachGridTriangle(const Vec3& c, double reach, Visit&& visit) c
 }
 
 // The closest point of triangle t to c if it lies within reach (the candidate test of the queries).
-bool MeshWall::nearTriangle(const Vec3& c, double reach, const Vec3& a, const Vec3& b, const Vec3& cc, const Vec3& n,
-                         std::int32_t t, Candidate& out) {
-    const double s = n.dot(c - a);
+bool MeshWall::nearTriangle(const Vec3& c, double reach, std::int32_t t, Candidate& out) const {
+    const PackedTriangle& tr = packed_[std::size_t(t)];
+    const double s = tr.n.dot(c - tr.a);
     if (s >= reach || s <= -reach) return false;
     Vec3 q;
-    const Region reg = closestOnTriangle(c, a, b, cc, q);
+    const Region reg = closestOnTriangle(c, tr.a, tr.b, tr.c, q);
     const double d2 = (c - q).squaredNorm();
     if (d2 >= reach * reach) return false;
     out = {t, reg, q, d2};
@@ -385,9 +385,8 @@ void MeshWall::query(const Vec3& c, double reach, int wallId, int material, cons
     thread_local std::vector<Candidate> cand;
     cand.clear();
     forEachGridTriangle(c, reach, [&](std::int32_t t) {
-        const PackedTriangle& tr = packed_[std::size_t(t)];
         Candidate cd;
-        if (nearTriangle(c, reach, tr.a, tr.b, tr.c, tr.n, t, cd)) cand.push_back(cd);
+        if (nearTriangle(c, reach, t, cd)) cand.push_back(cd);
     });
     resolve(c, cand, wallId, material, velocity, out);
 }
@@ -396,9 +395,8 @@ double MeshWall::trianglesNear(const Vec3& c, double reach, std::vector<std::int
     const std::size_t first = out.size();
     double d2min = std::numeric_limits<double>::infinity();
     forEachGridTriangle(c, reach, [&](std::int32_t t) {
-        const PackedTriangle& tr = packed_[std::size_t(t)];
         Candidate cd;
-        if (nearTriangle(c, reach, tr.a, tr.b, tr.c, tr.n, t, cd)) {
+        if (nearTriangle(c, reach, t, cd)) {
             out.push_back(t);
             d2min = std::min(d2min, cd.dist2);
         }
@@ -408,13 +406,12 @@ double MeshWall::trianglesNear(const Vec3& c, double reach, std::vector<std::int
 }
 
 void MeshWall::queryListed(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
-                           const std::int32_t* tris, int count, std::vector<WallContactPoint>& out) const {
+                           const WallNearItem* items, int count, std::vector<WallContactPoint>& out) const {
     thread_local std::vector<Candidate> cand;
     cand.clear();
     for (int m = 0; m < count; ++m) {
-        const PackedTriangle& tr = packed_[std::size_t(tris[m])];
         Candidate cd;
-        if (nearTriangle(c, reach, tr.a, tr.b, tr.c, tr.n, tris[m], cd)) cand.push_back(cd);
+        if (nearTriangle(c, reach, items[m].tri, cd)) cand.push_back(cd);
     }
     resolve(c, cand, wallId, material, velocity, out);
 }

@@ -404,14 +404,10 @@ void WallSet::queryNear(const Vec3& c, double r, double range, const WallNearIte
                 case WallType::Cylinder:
                 case WallType::ConeFrustum: queryCone(w, id, cb, r, reach, out); break;
                 case WallType::Disc: queryDisc(w, id, cb, r, reach, out); break;
-                case WallType::TriangleMesh: {
-                    thread_local std::vector<std::int32_t> tris;
-                    tris.clear();
-                    for (int k = m; k < e; ++k) tris.push_back(items[k].tri);
-                    impl_->meshes[std::size_t(w.mesh)]->queryListed(cb, reach, id, w.material, w.velocity, tris.data(),
-                                                                    int(tris.size()), out);
+                case WallType::TriangleMesh:
+                    impl_->meshes[std::size_t(w.mesh)]->queryListed(cb, reach, id, w.material, w.velocity, items + m,
+                                                                    e - m, out);
                     break;
-                }
             }
             if (!w.displacement.isZero(0.0)) {
                 for (std::size_t k = first; k < out.size(); ++k) out[k].point += w.displacement;

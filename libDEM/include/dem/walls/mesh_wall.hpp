@@ -41,10 +41,11 @@ public:
     // The triangles whose closest point to c is within reach, sorted by index (appended to out);
     // returns the distance to the nearest of them (infinity if none).
     double trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const;
-    // query() over the listed triangles only, without the grid: the same contacts as query() when
-    // the list holds every triangle within reach (a list from trianglesNear() with a larger reach).
+    // query() over the listed triangles only (items[0..count).tri, entries of this wall's part of a
+    // WallSet near-wall cache), without the grid: the same contacts as query() when the list holds
+    // every triangle within reach (a list from trianglesNear() with a larger reach).
     void queryListed(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
-                     const std::int32_t* tris, int count, std::vector<WallContactPoint>& out) const;
+                     const WallNearItem* items, int count, std::vector<WallContactPoint>& out) const;
 
     bool featuresAdjacent(std::uint64_t a, std::uint64_t b) const;
 
@@ -70,8 +71,7 @@ public:
 private:
     struct Candidate;
     // The closest point of triangle t to c, if within reach (the candidate test of the queries).
-    static bool nearTriangle(const Vec3& c, double reach, const Vec3& a, const Vec3& b, const Vec3& cc, const Vec3& n,
-                             std::int32_t t, Candidate& out);
+    bool nearTriangle(const Vec3& c, double reach, std::int32_t t, Candidate& out) const;
     template <class Visit>
     void forEachGridTriangle(const Vec3& c, double reach, Visit&& visit) const;
     void resolve(const Vec3& c, const std::vector<Candidate>& cand, int wallId, int material, const Vec3& velocity,
