@@ -6,6 +6,7 @@
 // operand that cannot raise FE_DIVBYZERO or FE_INVALID (OpenFOAM traps both): see kTiny.
 #include "pair_batch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -25,8 +26,38 @@ constexpr double kTiny = std::numeric_limits<double>::min();
 // path's bits (see kTiny for the one exception). Branches become selects; a division or square
 // root whose result a select drops gets an operand > 0, so no lane raises FE_DIVBYZERO or
 // FE_INVALID (OpenFOAM traps both; tests/test_contact_lanes.cpp checks the flags).
+//
+// Coef gives lane m's coefficients: PerLane reads the gathered arrays, Uniform one pair's.
+namespace {
+
+struct PerLane {
+    const DryLanes& L;
+    double kn(int m) const { return L.kn[m]; }
+    double kt(int m) const { return L.kt[m]; }
+    double mu(int m) const { return L.mu[m]; }
+    double cn(int m) const { return L.cn[m]; }
+    double cnS(int m) const { return L.cnS[m]; }
+    double ct(int m) const { return L.ct[m]; }
+    double ctS(int m) const { return L.ctS[m]; }
+    bool clip(int m) const { return L.clip[m] != 0.0; }
+};
+
+// every lane the same pair's coefficients
 template <NormalKind K>
-void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt) {
+struct Uniform {
+    LaneCoefficients<K> q;
+    double kn(int) const { return q.kn; }
+    double kt(int) const { return q.kt; }
+    double mu(int) const { return q.mu; }
+    double cn(int) const { return q.cn; }
+    double cnS(int) const { return q.cnS; }
+    double ct(int) const { return q.ct; }
+    double ctS(int) const { return q.ctS; }
+    bool clip(int) const { return q.clip; }
+};
+
+template <NormalKind K, class Coef>
+inline void lanes(const PairBatch& b, DryLanes& L, int n, double dt, const Coef& C) {
 #pragma omp simd
     for (int m = 0; m < n; ++m) {
         const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
@@ -42,11 +73,11 @@ void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt) {
         const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
         // normal force (NormalHertz/NormalLinear::force)
         double fe;
-        if constexpr (K == NormalKind::Hertz) fe = L.kn[m] * a * delta;
-        else fe = L.kn[m] * delta;
-        const double cnv = L.cn[m] + L.cnS[m] * ds;
+        if constexpr (K == NormalKind::Hertz) fe = C.kn(m) * a * delta;
+        else fe = C.kn(m) * delta;
+        const double cnv = C.cn(m) + C.cnS(m) * ds;
         double fn = fe - cnv * vn;
-        fn = ((L.clip[m] != 0.0) & (fn < 0.0)) ? 0.0 : fn;
+        fn = (C.clip(m) & (fn < 0.0)) ? 0.0 : fn;
         // tangential history into the current tangent plane (detail::rotateIntoPlane)
         const double x0 = L.h0[m], y0 = L.h1[m], z0 = L.h2[m];
         const double l2 = (x0 * x0 + y0 * y0) + z0 * z0;
@@ -61,14 +92,14 @@ void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt) {
         // TangentialHertzMindlin::force
         double xx = (keep ? x0 : px) + vtx * dt, xy = (keep ? y0 : py) + vty * dt, xz = (keep ? z0 : pz) + vtz * dt;
         double kt;
-        if constexpr (K == NormalKind::Hertz) kt = L.kt[m] * a;  // 8 G* a, with 8 G* gathered
-        else kt = L.kt[m];
-        const double fc = L.mu[m] * (fn > 0.0 ? fn : 0.0);
+        if constexpr (K == NormalKind::Hertz) kt = C.kt(m) * a;  // 8 G* a, with 8 G* gathered
+        else kt = C.kt(m);
+        const double fc = C.mu(m) * (fn > 0.0 ? fn : 0.0);
         const double sx = -kt * xx, sy = -kt * xy, sz = -kt * xz;
         const double fs2 = (sx * sx + sy * sy) + sz * sz;
         const bool slide = fs2 > fc * fc;
         const double r = fc / std::sqrt(fs2 + kTiny);
-        const double ctv = L.ct[m] + L.ctS[m] * ds;
+        const double ctv = C.ct(m) + C.ctS(m) * ds;
         double tx = sx - ctv * vtx, ty = sy - ctv * vty, tz = sz - ctv * vtz;
         const double f2 = (tx * tx + ty * ty) + tz * tz;
         const bool cap = f2 > fc * fc;
@@ -96,10 +127,25 @@ void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt) {
         L.tjx[m] = 0.0 + cj * qx;
         L.tjy[m] = 0.0 + cj * qy;
         L.tjz[m] = 0.0 + cj * qz;
+        L.ratio[m] = delta / std::min(L.ri[m], L.rj[m]);  // as the pair loop's overlap ratio
     }
+}
+
+}  // namespace
+
+template <NormalKind K>
+void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt) {
+    lanes<K>(b, L, n, dt, PerLane{L});
+}
+
+template <NormalKind K>
+void dryContactLanesUniform(const PairBatch& b, DryLanes& L, int n, double dt, const PairCoeffs& c) {
+    lanes<K>(b, L, n, dt, Uniform<K>{LaneCoefficients<K>(c)});
 }
 
 template void dryContactLanes<NormalKind::Hertz>(const PairBatch&, DryLanes&, int, double);
 template void dryContactLanes<NormalKind::Linear>(const PairBatch&, DryLanes&, int, double);
+template void dryContactLanesUniform<NormalKind::Hertz>(const PairBatch&, DryLanes&, int, double, const PairCoeffs&);
+template void dryContactLanesUniform<NormalKind::Linear>(const PairBatch&, DryLanes&, int, double, const PairCoeffs&);
 
 }  // namespace dem

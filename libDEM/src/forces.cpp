@@ -143,7 +143,11 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             b.ds[m] = NL::dampingScaleOf(meff, a);
         }
         if constexpr (kVectorPass3<Law>) {
-            // pass 3 vectorised: gather, evaluate all lanes at once, then accumulate in list order
+            // pass 3 vectorised: gather, evaluate all lanes at once, then accumulate in list order;
+            // a batch of one pair of materials (the common case) reads its coefficients once
+            int pairType[kBatch];
+            const int type0 = n > 0 ? HP[b.i[0]].mat * nMat + HP[b.j[0]].mat : 0;
+            bool uniform = true;
             for (int m = 0; m < n; ++m) {
                 const HotParticle& hi = HP[b.i[m]];
                 const HotParticle& hj = HP[b.j[m]];
@@ -162,9 +166,15 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 L.h0[m] = h[0];
                 L.h1[m] = h[1];
                 L.h2[m] = h[2];
-                setLaneCoefficients<NL::kind>(L, m, C[hi.mat * nMat + hj.mat]);
+                pairType[m] = hi.mat * nMat + hj.mat;
+                uniform &= pairType[m] == type0;
             }
-            dryContactLanes<NL::kind>(b, L, n, dt);
+            if (uniform) {
+                dryContactLanesUniform<NL::kind>(b, L, n, dt, C[type0]);
+            } else {
+                for (int m = 0; m < n; ++m) setLaneCoefficients<NL::kind>(L, m, C[pairType[m]]);
+                dryContactLanes<NL::kind>(b, L, n, dt);
+            }
             for (int m = 0; m < n; ++m) {
                 const Index i = b.i[m], j = b.j[m], k = b.k[m];
                 if (i != row) {
@@ -186,7 +196,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 Ti += Vec3(L.tix[m], L.tiy[m], L.tiz[m]);
                 T[j] -= Vec3(L.tjx[m], L.tjy[m], L.tjz[m]);
                 ++ncl;
-                mr = std::max(mr, b.delta[m] / std::min(L.ri[m], L.rj[m]));
+                mr = std::max(mr, L.ratio[m]);
             }
             b.n = 0;
             return;
@@ -371,9 +381,11 @@ void forcesKernel(System::State& s) {
         if (nt == 1) {
             F = p.f.data();
             T = p.torque.data();
-            for (Index i = 0; i < N; ++i) {
-                F[i] = p.mass[i] * grav + p.fExt[i];
-                T[i] = p.torqueExt[i];
+            if (!s.forceInit) {
+                for (Index i = 0; i < N; ++i) {
+                    F[i] = p.mass[i] * grav + p.fExt[i];
+                    T[i] = p.torqueExt[i];
+                }
             }
         } else {
             F = s.fBuf[t].data();
@@ -516,6 +528,8 @@ void forcesKernel(System::State& s) {
             p.torque[i] = tq;
         }
     }
+    s.hotFresh = false;
+    s.forceInit = false;
     s.maxOverlapRatio = maxRatio;
     s.nContacts = nc;
     s.nWallContacts = nw;

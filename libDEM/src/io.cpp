@@ -309,7 +309,7 @@ void System::readCheckpoint(const std::string& path) {
         std::vector<OutletRecordV2> old;
         r.vec(old);
         s.outletLog.clear();
-        for (const OutletRecordV2& o : old) s.outletLog.push_back(OutletRecord{o.time, o.id, o.mass, o.diameter, o.outlet, 0.0});
+        for (const OutletRecordV2& o : old) s.outletLog.push_back(OutletRecord{o.time, o.id, o.mass, o.diameter, o.outlet, 0, 0.0});
     }
     r.vec(s.toRemove);
     s.leaving.assign(s.p.size(), 0);

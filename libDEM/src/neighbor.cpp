@@ -140,6 +140,8 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     s.wallKeys.clear();
     s.wallHist.clear();
     if (!restoring) s.x0 = p.x;
+    s.hotFresh = false;  // particles renumbered or removed
+    s.forceInit = false;
     s.listN = N;
     s.needRebuild = false;
     s.wallDisp = 0.0;

@@ -27,29 +27,42 @@ struct DryLanes {
     alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch];        // force on i
     alignas(64) double tix[kBatch], tiy[kBatch], tiz[kBatch];     // torque on i
     alignas(64) double tjx[kBatch], tjy[kBatch], tjz[kBatch];     // subtracted from the torque on j
+    alignas(64) double ratio[kBatch];                             // overlap ratio delta / min(R_i, R_j)
 };
 
-// The pair coefficients lane m reads: k_n is 4/3 E* (Hertz) or the linear k_n, k_t is 8 G* (Hertz,
+// The pair coefficients a lane reads: k_n is 4/3 E* (Hertz) or the linear k_n, k_t is 8 G* (Hertz,
 // times a in the lane) or the linear k_t.
 template <NormalKind K>
+struct LaneCoefficients {
+    double kn, kt, mu, cn, cnS, ct, ctS;
+    bool clip;
+    explicit LaneCoefficients(const PairCoeffs& c)
+        : kn(K == NormalKind::Hertz ? c.kHertz : c.kn), kt(K == NormalKind::Hertz ? 8.0 * c.Gstar : c.kt), mu(c.mu),
+          cn(c.cn), cnS(c.cnScale), ct(c.ct), ctS(c.ctScale), clip(c.clipNormal) {}
+};
+
+// Lane m's coefficients, gathered (a batch with more than one pair of materials).
+template <NormalKind K>
 inline void setLaneCoefficients(DryLanes& L, int m, const PairCoeffs& c) {
-    if constexpr (K == NormalKind::Hertz) {
-        L.kn[m] = c.kHertz;
-        L.kt[m] = 8.0 * c.Gstar;
-    } else {
-        L.kn[m] = c.kn;
-        L.kt[m] = c.kt;
-    }
-    L.mu[m] = c.mu;
-    L.cn[m] = c.cn;
-    L.cnS[m] = c.cnScale;
-    L.ct[m] = c.ct;
-    L.ctS[m] = c.ctScale;
-    L.clip[m] = c.clipNormal ? 1.0 : 0.0;
+    const LaneCoefficients<K> q(c);
+    L.kn[m] = q.kn;
+    L.kt[m] = q.kt;
+    L.mu[m] = q.mu;
+    L.cn[m] = q.cn;
+    L.cnS[m] = q.cnS;
+    L.ct[m] = q.ct;
+    L.ctS[m] = q.ctS;
+    L.clip[m] = q.clip ? 1.0 : 0.0;
 }
 
-// Pass 3 of the dry Hertz/linear + Hertz-Mindlin law for lanes 0..n-1 (dry_contact_lanes.cpp).
+// Pass 3 of the dry Hertz/linear + Hertz-Mindlin law for lanes 0..n-1 (dry_contact_lanes.cpp),
+// with the coefficients of each lane set by setLaneCoefficients.
 template <NormalKind K>
 void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt);
+
+// The same for a batch whose lanes all have one pair of materials (the common single-material
+// scene): the coefficients are c's, not gathered per lane; the same bits as dryContactLanes.
+template <NormalKind K>
+void dryContactLanesUniform(const PairBatch& b, DryLanes& L, int n, double dt, const PairCoeffs& c);
 
 }  // namespace dem

@@ -121,6 +121,11 @@ struct System::State {
     long fullWallQueries = 0;
 
     std::vector<HotParticle> hot;
+    // set by the drift of System::step, cleared by a list build and by the force pass: hot holds
+    // this step's state (hotFresh), p.f/p.torque hold gravity + external force and torque only
+    // (forceInit, one thread), so the force pass need not copy or initialise them again
+    bool hotFresh = false;
+    bool forceInit = false;
     const void* adhesionData = nullptr;  // handed to adhesion slots as ContactGeometry::user
     std::unique_ptr<WetState> wet;       // liquid bridges (adhesion liquidBridge)
     // threads
@@ -165,22 +170,27 @@ struct KernelSet {
     void (*network)(const System::State&, const Region*, std::vector<NetworkContact>&);
 };
 
-// Copies the SoA state into the packed gather array (parallel).
+// Particle i's entry of the packed gather array, from the SoA state.
+inline void fillHot(HotParticle& h, const Particles& p, Index i) {
+    h.x = p.x[i];
+    h.r = p.radius[i];
+    h.v = p.v[i];
+    h.invM = p.invMass[i];
+    h.w = p.omega[i];
+    h.invI = p.invInertia[i];
+    h.mat = p.material[i];
+}
+
+// Copies the SoA state into the packed gather array (parallel), unless the drift of this step
+// already did (State::hotFresh).
 inline void refreshHot(System::State& s) {
     const Particles& p = s.p;
     const Index N = static_cast<Index>(p.size());
+    if (s.hotFresh && s.hot.size() == p.size()) return;
     if (s.hot.size() != p.size()) s.hot.resize(p.size());
     HotParticle* h = s.hot.data();
 #pragma omp parallel for num_threads(s.nThreads) schedule(static)
-    for (Index i = 0; i < N; ++i) {
-        h[i].x = p.x[i];
-        h[i].r = p.radius[i];
-        h[i].v = p.v[i];
-        h[i].invM = p.invMass[i];
-        h[i].w = p.omega[i];
-        h[i].invI = p.invInertia[i];
-        h[i].mat = p.material[i];
-    }
+    for (Index i = 0; i < N; ++i) fillHot(h[i], p, i);
 }
 
 // Looks up the kernel for a model choice; throws InputError listing valid names.

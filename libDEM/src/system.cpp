@@ -399,6 +399,12 @@ void System::step(long n) {
         const int nt = s.nThreads;
         double maxd2 = 0.0;
         const bool sameList = s.x0.size() == p.size();
+        // the drift also fills the force pass's gather array and, on one thread, starts the
+        // forces from gravity and the external force (the force pass skips both unless a list
+        // build came in between: State::hotFresh, forceInit)
+        HotParticle* hot = s.hot.size() == p.size() ? s.hot.data() : nullptr;
+        const bool initForce = nt == 1;
+        const Vec3 grav = s.cfg.gravity;
         // velocity Verlet (the paper's eqs. 7-8): half kick, drift
 #pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2)
         for (Index i = 0; i < N; ++i) {
@@ -406,7 +412,14 @@ void System::step(long n) {
             p.omega[i] += (hdt * p.invInertia[i]) * p.torque[i];
             p.x[i] += dt * p.v[i];
             if (sameList) maxd2 = std::max(maxd2, (p.x[i] - s.x0[i]).squaredNorm());
+            if (hot) fillHot(hot[i], p, i);
+            if (initForce) {
+                p.f[i] = p.mass[i] * grav + p.fExt[i];
+                p.torque[i] = p.torqueExt[i];
+            }
         }
+        s.hotFresh = hot != nullptr;
+        s.forceInit = initForce;
         if (s.walls.size() > 0) {
             s.walls.advance(dt);
             double vw = 0.0;
@@ -429,10 +442,22 @@ void System::step(long n) {
             // next list build (it falls freely below the outlet meanwhile), so outflow does not
             // force a rebuild every few steps
             if (s.leaving.size() != p.size()) s.leaving.resize(p.size(), 0);  // appended particles only
+            // a centre outside an outlet's bounding box is not in it: the exact test only inside
+            const std::size_t nOut = s.outlets.size();
+            Vec3 blo[4], bhi[4];
+            for (std::size_t o = 0; o < std::min<std::size_t>(nOut, 4); ++o) {
+                s.outlets[o].bounds(blo[o], bhi[o]);
+                const Vec3 pad = Vec3::Constant(1e-9 * (1.0 + (bhi[o] - blo[o]).norm()));  // round-off of bounds()
+                blo[o] -= pad;
+                bhi[o] += pad;
+            }
+            auto inBox = [&](std::size_t o, const Vec3& x) {
+                return o >= 4 || ((x.array() >= blo[o].array()).all() && (x.array() <= bhi[o].array()).all());
+            };
             for (Index i = 0; i < N; ++i) {
                 if (s.leaving[i]) continue;
-                for (std::size_t o = 0; o < s.outlets.size(); ++o)
-                    if (s.outlets[o].contains(p.x[i])) {
+                for (std::size_t o = 0; o < nOut; ++o)
+                    if (inBox(o, p.x[i]) && s.outlets[o].contains(p.x[i])) {
                         s.outletLog.push_back(OutletRecord{s.time + dt, p.id[i], p.mass[i], 2.0 * p.radius[i], static_cast<int>(o)});
                         s.toRemove.push_back(p.id[i]);
                         s.leaving[i] = 1;

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfenv>
 #include <cmath>
 #include <cstring>
@@ -111,20 +112,30 @@ void compareLanes(NormalKind kind, unsigned seed, bool clip) {
         ref[m].tj = cf.mroll + cj * nxt;
         ref[m].h = Vec3(hist[0], hist[1], hist[2]);
     }
+    // both variants: coefficients gathered per lane, and one pair's for the whole batch
+    static DryLanes U;
+    U = L;
     std::feclearexcept(FE_ALL_EXCEPT);
     if (kind == NormalKind::Hertz) dryContactLanes<NormalKind::Hertz>(b, L, n, dt);
     else dryContactLanes<NormalKind::Linear>(b, L, n, dt);
+    if (kind == NormalKind::Hertz) dryContactLanesUniform<NormalKind::Hertz>(b, U, n, dt, c);
+    else dryContactLanesUniform<NormalKind::Linear>(b, U, n, dt, c);
     EXPECT_FALSE(std::fetestexcept(FE_DIVBYZERO)) << "a lane divided by zero";
     EXPECT_FALSE(std::fetestexcept(FE_INVALID)) << "a lane raised an invalid operation";
+    for (const DryLanes* V : {&L, &U})
+        for (int m = 0; m < n; ++m) {
+            const double lanes[12] = {V->fx[m], V->fy[m], V->fz[m], V->tix[m], V->tiy[m], V->tiz[m],
+                                      V->tjx[m], V->tjy[m], V->tjz[m], V->h0[m], V->h1[m], V->h2[m]};
+            const double slot[12] = {ref[m].f.x(), ref[m].f.y(), ref[m].f.z(), ref[m].ti.x(), ref[m].ti.y(), ref[m].ti.z(),
+                                     ref[m].tj.x(), ref[m].tj.y(), ref[m].tj.z(), ref[m].h.x(), ref[m].h.y(), ref[m].h.z()};
+            for (int q = 0; q < 12; ++q)
+                EXPECT_TRUE(sameBits(lanes[q], slot[q]))
+                    << (V == &L ? "per-lane" : "uniform") << " lane " << m << " value " << q << ": " << lanes[q] << " vs " << slot[q];
+            // the overlap ratio, as the slot path's pair loop computes it
+            EXPECT_TRUE(sameBits(V->ratio[m], b.delta[m] / std::min(V->ri[m], V->rj[m]))) << "ratio, lane " << m;
+        }
     int sliding = 0;
     for (int m = 0; m < n; ++m) {
-        const double lanes[12] = {L.fx[m], L.fy[m], L.fz[m], L.tix[m], L.tiy[m], L.tiz[m],
-                                  L.tjx[m], L.tjy[m], L.tjz[m], L.h0[m], L.h1[m], L.h2[m]};
-        const double slot[12] = {ref[m].f.x(), ref[m].f.y(), ref[m].f.z(), ref[m].ti.x(), ref[m].ti.y(), ref[m].ti.z(),
-                                 ref[m].tj.x(), ref[m].tj.y(), ref[m].tj.z(), ref[m].h.x(), ref[m].h.y(), ref[m].h.z()};
-        for (int q = 0; q < 12; ++q)
-            EXPECT_TRUE(sameBits(lanes[q], slot[q])) << "lane " << m << " value " << q << ": " << lanes[q] << " vs "
-                                                     << slot[q];
         // sliding lanes have |f_t| = mu f_n exactly at the spring: count them to show the branch is covered
         const Vec3 f(L.fx[m], L.fy[m], L.fz[m]);
         const double fn = f.dot(Vec3(b.nx[m], b.ny[m], b.nz[m]));

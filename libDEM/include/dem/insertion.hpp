@@ -56,6 +56,7 @@ struct OutletRecord {
     double mass;
     double diameter;
     int outlet;
+    std::int32_t padding = 0;  // the layout's padding, named so that checkpoints hold no stray bytes
     double liquid = 0.0;  // film liquid [m^3] that left with the particle (its bridges ruptured first)
 };
 
