@@ -3,6 +3,9 @@
 #include "OSspecific.H"
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <limits>
 
 namespace
@@ -19,20 +22,29 @@ namespace
 Foam::wetDEM::archMonitor::archMonitor
 (
     const fvMesh& mesh,
-    const demContactNetwork& settings
+    const demContactNetwork& settings,
+    const dem::System& sys,
+    scalar tmax
 )
 :
     settings_(settings),
     vtkDir_(mesh.time().path()/"VTK"/"contactNetwork"),
     postDir_(mesh.time().path()/"postProcessing"/"contactNetwork"/"0")
 {
+    if (Pstream::master())
+    {
+        mkDir(vtkDir_);
+        mkDir(postDir_);
+    }
+    const bool append = mesh.time().value() > 0;  // a restart keeps the rows
+    if (append)
+    {
+        restart(mesh, sys, tmax);
+    }
     if (!Pstream::master())
     {
         return;
     }
-    mkDir(vtkDir_);
-    mkDir(postDir_);
-    const bool append = mesh.time().value() > 0;  // a restart keeps the rows
     events_os_.reset
     (
         new OFstream
@@ -74,6 +86,91 @@ Foam::wetDEM::archMonitor::archMonitor
 }
 
 
+void Foam::wetDEM::archMonitor::restart
+(
+    const fvMesh& mesh,
+    const dem::System& sys,
+    scalar tmax
+)
+{
+    // the output up to the restart time (master), its last rows for the
+    // counts if the state is missing
+    std::string lastEvent, lastStats;
+    if (Pstream::master())
+    {
+        lastEvent = trimRowsAfter(postDir_/"archEvents.dat", tmax, 1);
+        lastStats = trimRowsAfter(postDir_/"networkStatistics.dat", tmax);
+        pvdSeries dropped;
+        readPVD(vtkDir_.path()/"contactNetwork.pvd", tmax, pvd_, &dropped);
+        for (const auto& e : dropped)
+        {
+            rm(vtkDir_.path()/e.second);
+        }
+        writePVD(vtkDir_.path()/"contactNetwork.pvd", pvd_);
+    }
+
+    const fileName statePath(mesh.time().timePath()/"dem"/"archMonitor");
+    std::ifstream in(statePath);
+    std::string line;
+    while (in && in.peek() == '#')
+    {
+        std::getline(in, line);
+    }
+    label recent = 0;
+    if
+    (
+        in >> started_ >> inEvent_ >> events_ >> crossings_ >> lastCrossing_
+           >> meanInterval_ >> recent
+    )
+    {
+        for (label k = 0; k < recent && in; ++k)
+        {
+            double t;
+            in >> t;
+            recent_.push_back(t);
+        }
+    }
+    if (!in || label(recent_.size()) != recent)
+    {
+        // a run that did not follow the network when it wrote this time:
+        // the counts continue from the files, the mean rate starts afresh
+        WarningInFunction
+            << "No arch monitor state in " << statePath << ": the events and"
+            << " crossings counted so far are read from "
+            << postDir_ << ", the mean crossing interval starts afresh" << endl;
+        started_ = inEvent_ = false;
+        lastCrossing_ = -1;
+        meanInterval_ = 0;
+        recent_.clear();
+        std::istringstream le(lastEvent), ls(lastStats);
+        events_ = 0;
+        le >> events_;
+        crossings_ = 0;
+        for (double v; ls >> v;)
+        {
+            crossings_ = long(v);  // the last column
+        }
+    }
+    if (started_)
+    {
+        // the heights at the last step before the write, as afterStep left
+        // them: the particles' positions now
+        const dem::Particles& p = sys.particles();
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            const std::size_t id = std::size_t(p.id[i]);
+            if (id >= height_.size())
+            {
+                height_.resize(id + 1 + id/2, -std::numeric_limits<double>::infinity());
+            }
+            height_[id] = (p.x[i] - settings_.discCentre).dot(settings_.discNormal);
+        }
+    }
+    Info<< "DEM: contact network restarted: " << events_ << " arch events, "
+        << crossings_ << " crossings so far" << endl;
+}
+
+
 Foam::scalar Foam::wetDEM::archMonitor::weight(const dem::System& sys) const
 {
     const dem::Particles& p = sys.particles();
@@ -112,26 +209,6 @@ void Foam::wetDEM::archMonitor::writeStatistics
 }
 
 
-void Foam::wetDEM::archMonitor::writePVD() const
-{
-    const fileName path(vtkDir_.path()/"contactNetwork.pvd");
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream o(tmp);
-        o.precision(12);
-        o   << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\""
-            << " version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
-        for (const auto& e : pvd_)
-        {
-            o   << "    <DataSet timestep=\"" << e.first << "\" group=\"\""
-                << " part=\"0\" file=\"" << e.second.c_str() << "\"/>\n";
-        }
-        o   << "  </Collection>\n</VTKFile>\n";
-    }
-    std::rename(tmp.c_str(), path.c_str());
-}
-
-
 void Foam::wetDEM::archMonitor::afterStep(const dem::System& sys)
 {
     const dem::Particles& p = sys.particles();
@@ -139,6 +216,7 @@ void Foam::wetDEM::archMonitor::afterStep(const dem::System& sys)
     const dem::Vec3& c = settings_.discCentre;
     const dem::Vec3& n = settings_.discNormal;
     const double r2 = sqr(settings_.discRadius);
+    started_ = true;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         const std::size_t id = std::size_t(p.id[i]);
@@ -192,7 +270,7 @@ void Foam::wetDEM::archMonitor::afterStep(const dem::System& sys)
         file = "event_" + Foam::name(events_) + ".vtp";
         dem::writeContactNetworkVTP(vtkDir_/file, net);
         pvd_.append({t, fileName("contactNetwork")/file});
-        writePVD();
+        writePVD(vtkDir_.path()/"contactNetwork.pvd", pvd_);
     }
     *events_os_
         << events_ << ' ' << t << ' ' << lastCrossing_ << ' '
@@ -202,7 +280,11 @@ void Foam::wetDEM::archMonitor::afterStep(const dem::System& sys)
 }
 
 
-void Foam::wetDEM::archMonitor::write(const dem::System& sys)
+void Foam::wetDEM::archMonitor::write
+(
+    const dem::System& sys,
+    const fileName& stateDir
+)
 {
     if (!Pstream::master())
     {
@@ -212,4 +294,23 @@ void Foam::wetDEM::archMonitor::write(const dem::System& sys)
     *stats_os_ << sys.time();
     writeStatistics(*stats_os_, sys, net);
     *stats_os_ << ' ' << label(crossings_) << endl;
+
+    // the state for a restart (read by restart()), atomically
+    const fileName path(stateDir/"archMonitor");
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream o(tmp);
+        o.precision(17);  // doubles read back exactly
+        o   << "# wetDEMFoam arch monitor at t = " << sys.time() << ": started,"
+            << " in an event, events, crossings, last crossing [s], mean"
+            << " interval [s], then the crossing times [s] within the rate window\n"
+            << started_ << ' ' << inEvent_ << ' ' << events_ << ' ' << crossings_
+            << ' ' << lastCrossing_ << ' ' << meanInterval_ << ' ' << recent_.size()
+            << '\n';
+        for (const double t : recent_)
+        {
+            o   << t << '\n';
+        }
+    }
+    std::rename(tmp.c_str(), path.c_str());
 }

@@ -24,6 +24,13 @@ Description
     Forces are made dimensionless by the weight m g of the mean particle of
     the scene (not buoyant).
 
+    Restart: the monitor's state (the recent crossings, the last one, the
+    event and crossing counts) is written with the DEM state at every write
+    time (<time>/dem/archMonitor); a restart reads it back and keeps the
+    rows, the .pvd entries and the event files up to the restart time only
+    (restartFiles.H), so the continued run writes what the uninterrupted
+    one does.
+
 SourceFiles
     archMonitor.C
 
@@ -35,6 +42,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "OFstream.H"
 #include "demPropertiesReader.H"
+#include "restartFiles.H"
 #include "dem/contact_network.hpp"
 #include "dem/system.hpp"
 
@@ -61,11 +69,13 @@ class archMonitor
     double lastCrossing_ = -1;
     double meanInterval_ = 0;
     bool inEvent_ = false;
+    //- afterStep has run (the gates are open): the heights are followed
+    bool started_ = false;
     label events_ = 0;
     long crossings_ = 0;
     std::unique_ptr<OFstream> events_os_;
     std::unique_ptr<OFstream> stats_os_;
-    DynamicList<std::pair<scalar, fileName>> pvd_;
+    pvdSeries pvd_;
 
     scalar weight(const dem::System& sys) const;
     void writeStatistics
@@ -74,18 +84,29 @@ class archMonitor
         const dem::System& sys,
         const std::vector<dem::NetworkContact>& net
     ) const;
-    void writePVD() const;
+    //- On restart: the state written at the restart time, and the output
+    //  trimmed to it (tmax)
+    void restart(const fvMesh& mesh, const dem::System& sys, scalar tmax);
 
 public:
 
-    archMonitor(const fvMesh& mesh, const demContactNetwork& settings);
+    //- At the start or on restart (mesh time > 0: the DEM restarted in
+    //  sys; the output is kept up to tmax)
+    archMonitor
+    (
+        const fvMesh& mesh,
+        const demContactNetwork& settings,
+        const dem::System& sys,
+        scalar tmax
+    );
 
     //- Follow the flow through the disc after a DEM step (gates open);
     //  records an arch event when a gap begins to exceed the threshold
     void afterStep(const dem::System& sys);
 
-    //- At a write time: the network statistics of the region
-    void write(const dem::System& sys);
+    //- At a write time: the network statistics of the region, and the
+    //  monitor's state into stateDir (the DEM state's folder)
+    void write(const dem::System& sys, const fileName& stateDir);
 
     label events() const { return events_; }
     long crossings() const { return crossings_; }

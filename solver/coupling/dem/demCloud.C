@@ -1,4 +1,5 @@
 #include "demCloud.H"
+#include "restartFiles.H"
 #include "wallPolyPatch.H"
 #include "Time.H"
 #include "OSspecific.H"
@@ -476,46 +477,9 @@ Foam::scalar Foam::wetDEM::demCloud::massFlowRate() const
 }
 
 
-void Foam::wetDEM::demCloud::writePVD() const
+Foam::scalar Foam::wetDEM::demCloud::restartTime() const
 {
-    // the ParaView series of the particle files, written atomically
-    const fileName path(mesh_.time().path()/"VTK"/"particles.pvd");
-    {
-        std::ofstream o(path + ".tmp");
-        o.precision(12);
-        o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\""
-          << " byte_order=\"LittleEndian\">\n  <Collection>\n";
-        for (const auto& e : pvd_)
-        {
-            o << "    <DataSet timestep=\"" << e.first << "\" group=\"\" part=\"0\""
-              << " file=\"" << e.second.c_str() << "\"/>\n";
-        }
-        o << "  </Collection>\n</VTKFile>\n";
-    }
-    Foam::mv(path + ".tmp", path);
-}
-
-
-void Foam::wetDEM::demCloud::readPVD(scalar tmax)
-{
-    // on restart: keep the series entries up to the restart time
-    std::ifstream in(mesh_.time().path()/"VTK"/"particles.pvd");
-    std::string line;
-    while (std::getline(in, line))
-    {
-        const auto ts = line.find("timestep=\"");
-        const auto fs = line.find("file=\"");
-        if (ts == std::string::npos || fs == std::string::npos)
-        {
-            continue;
-        }
-        const double t = std::stod(line.substr(ts + 10));
-        const auto fe = line.find('"', fs + 6);
-        if (t <= tmax)
-        {
-            pvd_.append({t, fileName(line.substr(fs + 6, fe - fs - 6))});
-        }
-    }
+    return mesh_.time().value() + 0.5*mesh_.time().deltaTValue();
 }
 
 
@@ -529,7 +493,8 @@ void Foam::wetDEM::demCloud::restartIfPossible()
         lastWrite_ = mesh_.time().value();
         lastWriteDir_ = mesh_.time().timePath();
         checkAccounting();
-        readPVD(mesh_.time().value() + 0.5*mesh_.time().deltaTValue());
+        // the particle series up to the restart time
+        readPVD(mesh_.time().path()/"VTK"/"particles.pvd", restartTime(), pvd_);
         Info<< "    restarted: t = " << system_.time() << ", " << system_.particleCount()
             << " particles in the domain, " << system_.outletLog().size()
             << " left through outlets, " << inserted() << " inserted" << nl;
@@ -596,7 +561,7 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     restartIfPossible();
     if (setup_.network.enabled)
     {
-        arches_.reset(new archMonitor(mesh, setup_.network));
+        arches_.reset(new archMonitor(mesh, setup_.network, system_, restartTime()));
     }
 
     const dem::TimeStepInfo ts = system_.timeStepInfo();
@@ -615,24 +580,10 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
         (
             mesh.time().path()/"postProcessing"/"dem"/"0"/"demStatistics.dat"
         );
-        if (mesh.time().value() > 0 && isFile(statsPath))
+        if (mesh.time().value() > 0)
         {
             // a restart: keep the rows up to the restart time only
-            std::ifstream in(statsPath);
-            std::ostringstream kept;
-            std::string line;
-            while (std::getline(in, line))
-            {
-                double t = 0;
-                std::istringstream ls(line);
-                if (line.empty() || line[0] == '#' || !(ls >> t)
-                 || t <= mesh.time().value() + 0.5*mesh.time().deltaTValue())
-                {
-                    kept << line << '\n';
-                }
-            }
-            in.close();
-            std::ofstream(statsPath) << kept.str();
+            trimRowsAfter(statsPath, restartTime());
         }
         stats_.reset
         (
@@ -830,14 +781,14 @@ void Foam::wetDEM::demCloud::write()
             const fileName name("particles_" + rt.timeName() + ".vtp");
             system_.writeVTP(rt.path()/"VTK"/"particles"/name);
             pvd_.append({system_.time(), "particles/" + name});
-            writePVD();
+            writePVD(rt.path()/"VTK"/"particles.pvd", pvd_);
         }
         writeDischarged();
+        mkDir(rt.timePath()/"dem");
         if (arches_)
         {
-            arches_->write(system_);
+            arches_->write(system_, rt.timePath()/"dem");
         }
-        mkDir(rt.timePath()/"dem");
         system_.writeCheckpoint(rt.timePath()/"dem"/"state.bin");
         lastWrite_ = rt.value();
         lastWriteDir_ = rt.timePath();

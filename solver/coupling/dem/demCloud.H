@@ -30,6 +30,7 @@ SourceFiles
 #include "OFstream.H"
 #include "demPropertiesReader.H"
 #include "archMonitor.H"
+#include "restartFiles.H"
 #include "dem/system.hpp"
 
 #include <functional>
@@ -58,7 +59,7 @@ class demCloud
     std::unique_ptr<archMonitor> arches_;
 
     //- The .pvd series: (time, file relative to VTK/)
-    DynamicList<std::pair<scalar, fileName>> pvd_;
+    pvdSeries pvd_;
 
     //- DEM steps per fluid step at the last evolve
     label subSteps_ = 0;
@@ -84,8 +85,9 @@ class demCloud
     void restartIfPossible();
     void tagTracerLayers();
     void writeDischarged() const;
-    void writePVD() const;
-    void readPVD(scalar tmax);
+    //- On restart: the time up to which the output files are kept (the
+    //  restart time and half a fluid step, for its rounding)
+    scalar restartTime() const;
 
     //- Discharged mass [kg] through all outlets until time t
     scalar dischargedMass(scalar t) const;
