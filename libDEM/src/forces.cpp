@@ -37,6 +37,12 @@ constexpr Index kPrefetch = 12;  // list pairs ahead
 template <class Law>
 constexpr bool kVectorPass3 = !Law::Adhesion::enabled && std::is_same_v<typename Law::Rolling, RollingNone> &&
                               std::is_same_v<typename Law::Tangential, TangentialHertzMindlin>;
+// The same dry part with a stateful adhesion slot (liquid bridges): the touching contacts take the
+// lanes for their dry force, and the slot's force of a bridge is added to the lane's result
+// (wetContactAtLane); bridged pairs beyond contact take the slot path.
+template <class Law>
+constexpr bool kWetLanes = Law::Adhesion::enabled && std::is_same_v<typename Law::Rolling, RollingNone> &&
+                           std::is_same_v<typename Law::Tangential, TangentialHertzMindlin>;
 
 // Shared by the pair loop's touching and bridged branches.
 // The relative motion at the contact point and the pair's per-particle data; returns the lever
@@ -119,6 +125,67 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         Fi.setZero();
         Ti.setZero();
     };
+    // A listed pair beyond contact that holds a bridge (or d rounded up to R_i + R_j): the slot's
+    // force as Law::evaluate without contact; released when the slot no longer keeps it.
+    [[maybe_unused]] auto bridgedBeyondContact = [&](int m) {
+        if constexpr (A::enabled) {
+            const Index i = b.i[m], j = b.j[m], k = b.k[m];
+            const HotParticle& hi = HP[i];
+            const HotParticle& hj = HP[j];
+            ContactGeometry g;
+            g.delta = b.delta[m];
+            g.n = Vec3(b.nx[m], b.ny[m], b.nz[m]);
+            g.Reff = b.reff[m];
+            g.invMi = hi.invM;
+            g.invMj = hj.invM;
+            g.meff = b.meff[m];
+            g.a = 0.0;
+            double ci, cj;
+            setPairKinematics(g, hi, hj, i, j, dt, ci, cj);
+            g.user = user;
+            const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
+            ContactForce cf;
+            double* h = hist + static_cast<std::ptrdiff_t>(k) * H;
+            if (!A::apply(g, c, h + HA, cf)) {  // as Law::evaluate without contact
+                releasePair<H>(act, hist, k);
+                return;
+            }
+            act[k] = 1;
+            if (pairEv && A::pending(g, h + HA)) pairEv->push_back(k);
+            addPairForce(g, cf, ci, cj, Fi, Ti, F[j], T[j]);
+        }
+    };
+    // A touching contact of a wet law whose dry force and torques (fc, ti, tj as the lanes give
+    // them) are known: the slot adds the force of the pair's bridge at contact, and the contact is
+    // listed for the serial pass if it is pending (formation). The bridge's force is added to the
+    // dry one after the dry part's assembly (f = (fn_dry n + ft_dry) + (fn_bridge n + ft_bridge),
+    // where the slot path sums fn and ft first): the same forces to round-off.
+    [[maybe_unused]] auto wetContactAtLane = [&](int m, double* h, Vec3& fc, Vec3& ti, Vec3& tj) {
+        if constexpr (A::enabled) {
+            const Index i = b.i[m], j = b.j[m];
+            const HotParticle& hi = HP[i];
+            const HotParticle& hj = HP[j];
+            ContactGeometry g;
+            g.delta = b.delta[m];
+            g.i = i;
+            g.j = j;
+            g.Ri = hi.r;
+            g.Rj = hj.r;
+            g.user = user;
+            if (h[HA] > 0.0) {  // a bridge: its force at contact needs the kinematics
+                g.n = Vec3(b.nx[m], b.ny[m], b.nz[m]);
+                double ci, cj;
+                setPairKinematics(g, hi, hj, i, j, dt, ci, cj);
+                ContactForce cf;
+                A::apply(g, C[hi.mat * nMat + hj.mat], h + HA, cf);
+                fc += cf.fn * g.n + cf.ft;
+                const Vec3 nxt = g.n.cross(cf.ft);
+                ti -= ci * nxt;
+                tj += cj * nxt;
+            }
+            if (pairEv && A::pending(g, h + HA)) pairEv->push_back(b.k[m]);
+        }
+    };
     auto process = [&]() {
         const int n = b.n;
         // pass 2: square roots and the division, vectorisable (no loop-carried dependence)
@@ -142,12 +209,13 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             b.a[m] = a;
             b.ds[m] = NL::dampingScaleOf(meff, a);
         }
-        if constexpr (kVectorPass3<Law>) {
+        if constexpr (kVectorPass3<Law> || kWetLanes<Law>) {
             // pass 3 vectorised: gather, evaluate all lanes at once, then accumulate in list order;
             // a batch of one pair of materials (the common case) reads its coefficients once
             int pairType[kBatch];
             const int type0 = n > 0 ? HP[b.i[0]].mat * nMat + HP[b.j[0]].mat : 0;
             bool uniform = true;
+            [[maybe_unused]] double laneMu[kBatch];  // wet: the slot's sliding friction per lane
             for (int m = 0; m < n; ++m) {
                 const HotParticle& hi = HP[b.i[m]];
                 const HotParticle& hj = HP[b.j[m]];
@@ -168,11 +236,26 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 L.h2[m] = h[2];
                 pairType[m] = hi.mat * nMat + hj.mat;
                 uniform &= pairType[m] == type0;
+                if constexpr (A::enabled) {
+                    // the slot's sliding friction (wet-friction lubrication model): a batch whose
+                    // lanes all have the pair's mu keeps the uniform coefficients
+                    ContactGeometry g;
+                    g.i = b.i[m];
+                    g.j = b.j[m];
+                    g.mi = hi.mat;
+                    g.mj = hj.mat;
+                    g.user = user;
+                    const PairCoeffs& c = C[pairType[m]];
+                    laneMu[m] = A::friction(g, c, h + HA);
+                    uniform &= laneMu[m] == c.mu;
+                }
             }
             if (uniform) {
                 dryContactLanesUniform<NL::kind>(b, L, n, dt, C[type0]);
             } else {
                 for (int m = 0; m < n; ++m) setLaneCoefficients<NL::kind>(L, m, C[pairType[m]]);
+                if constexpr (A::enabled)
+                    for (int m = 0; m < n; ++m) L.mu[m] = laneMu[m];
                 dryContactLanes<NL::kind>(b, L, n, dt);
             }
             for (int m = 0; m < n; ++m) {
@@ -180,6 +263,12 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 if (i != row) {
                     flushRow();
                     row = i;
+                }
+                if constexpr (A::enabled) {
+                    if (!(b.delta[m] > 0.0)) {  // a bridge beyond contact (or d rounded up to R_i + R_j)
+                        bridgedBeyondContact(m);
+                        continue;
+                    }
                 }
                 if (!(b.delta[m] > 0.0)) {  // d rounded up to R_i + R_j: not touching (as evaluate)
                     releasePair<H>(act, hist, k);
@@ -190,11 +279,21 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 h[1] = L.h1[m];
                 h[2] = L.h2[m];
                 act[k] = 1;
-                const Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
-                Fi += fc;
-                F[j] -= fc;
-                Ti += Vec3(L.tix[m], L.tiy[m], L.tiz[m]);
-                T[j] -= Vec3(L.tjx[m], L.tjy[m], L.tjz[m]);
+                if constexpr (A::enabled) {
+                    Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
+                    Vec3 ti(L.tix[m], L.tiy[m], L.tiz[m]), tj(L.tjx[m], L.tjy[m], L.tjz[m]);
+                    wetContactAtLane(m, h, fc, ti, tj);
+                    Fi += fc;
+                    F[j] -= fc;
+                    Ti += ti;
+                    T[j] -= tj;
+                } else {
+                    const Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
+                    Fi += fc;
+                    F[j] -= fc;
+                    Ti += Vec3(L.tix[m], L.tiy[m], L.tiz[m]);
+                    T[j] -= Vec3(L.tjx[m], L.tjy[m], L.tjz[m]);
+                }
                 ++ncl;
                 mr = std::max(mr, L.ratio[m]);
             }
@@ -214,25 +313,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             g.delta = b.delta[m];
             if constexpr (A::enabled) {
                 if (!(g.delta > 0.0)) {  // a bridge beyond contact (or d rounded up to R_i + R_j)
-                    g.n = Vec3(b.nx[m], b.ny[m], b.nz[m]);
-                    g.Reff = b.reff[m];
-                    g.invMi = hi.invM;
-                    g.invMj = hj.invM;
-                    g.meff = b.meff[m];
-                    g.a = 0.0;
-                    double ci, cj;
-                    setPairKinematics(g, hi, hj, i, j, dt, ci, cj);
-                    g.user = user;
-                    const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
-                    ContactForce cf;
-                    double* h = hist + static_cast<std::ptrdiff_t>(k) * H;
-                    if (!A::apply(g, c, h + HA, cf)) {  // as Law::evaluate without contact
-                        releasePair<H>(act, hist, k);
-                        continue;
-                    }
-                    act[k] = 1;
-                    if (pairEv && A::pending(g, h + HA)) pairEv->push_back(k);
-                    addPairForce(g, cf, ci, cj, Fi, Ti, F[j], T[j]);
+                    bridgedBeyondContact(m);
                     continue;
                 }
             }
@@ -403,11 +484,15 @@ void forcesKernel(System::State& s) {
         for (Index q = 0; q < nNear; ++q) {
             const Index i = s.wallNear[q];
             const double Ri = R[i];
-            bool bridged = false;  // a wall bridge keeps the particle queried
+            // a wall bridge keeps the particle queried, with the largest reach of its own bridges
+            double bridgeReach = 0.0;
             if constexpr (A::enabled) {
-                for (int m = 0; m < s.wallCount[q]; ++m)
-                    bridged |= s.wallHist[(static_cast<std::size_t>(q) * MW + m) * H + HA] > 0.0;
+                for (int m = 0; m < s.wallCount[q]; ++m) {
+                    const double* hb = &s.wallHist[(static_cast<std::size_t>(q) * MW + m) * H + HA];
+                    if (hb[0] > 0.0) bridgeReach = std::max(bridgeReach, A::liveReach(hb));
+                }
             }
+            const bool bridged = bridgeReach > 0.0;
             if (s.wallClear[q] > skipBound && !bridged) {
                 s.wallCount[q] = 0;  // cannot touch yet: no query
                 continue;
@@ -415,9 +500,11 @@ void forcesKernel(System::State& s) {
             buf.clear();
             // the reach beyond contact is needed for a particle's wall bridges only: without one, a
             // point beyond contact neither forms a bridge (that needs contact) nor keeps a history
-            // (a query within R finds every contact; the cost of a query grows with its reach)
+            // (a query within R finds every contact; the cost of a query grows with its reach).
+            // With bridges, their own largest reach (not the global wallRange): a point beyond it
+            // holds no bridge of this particle, so it would add nothing
             const Index it0 = s.wallItemStart[q];
-            s.walls.queryNear(X[i], Ri, bridged ? s.wallRange[MAT[i]] : 0.0, s.wallItems.data() + it0,
+            s.walls.queryNear(X[i], Ri, std::min(bridgeReach, s.wallRange[MAT[i]]), s.wallItems.data() + it0,
                               static_cast<int>(s.wallItemStart[q + 1] - it0), buf);
             WallKey* keys = &s.wallKeys[static_cast<std::size_t>(q) * MW];
             double* wh = H > 0 ? &s.wallHist[static_cast<std::size_t>(q) * MW * H] : nullptr;

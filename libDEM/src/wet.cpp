@@ -22,7 +22,7 @@ namespace dem {
 
 namespace {
 
-constexpr double kReachMargin = 1.1;  // reach = margin x largest rupture distance
+constexpr double kReachMargin = AdhesionLiquidBridge::reachMargin;  // reach = margin x largest rupture distance
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Neumaier-compensated sum (the balance is checked to 1e-12 over 10^4 terms).

@@ -10,6 +10,9 @@
 //   // rupture distance of the largest possible bridge). The neighbour search
 //   // adds it to the cut-off of the pair, and wall queries use it as `range`.
 //   static double range(const PairCoeffs& c, double Ri, double Rj);  // Rj = 0: wall
+//   // With per-contact state (the liquid bridge): the reach beyond contact one live contact with
+//   // history h needs; a particle's wall query takes the largest of its own wall contacts.
+//   static double liveReach(const double* h);
 //   // Evaluate for a pair that is touching (g.delta > 0, called after the
 //   // normal/tangential/rolling slots; f already holds their forces) or within
 //   // range (g.delta <= 0, g.a = 0, f zero). Add the slot's normal force to f.fn

@@ -59,6 +59,15 @@ struct AdhesionLiquidBridge {
         return Rj > 0.0 ? c.adhesion[0] : c.adhesion[1];
     }
 
+    // The reaches beyond contact are this margin times the rupture distance s_c they must cover.
+    static constexpr double reachMargin = 1.1;
+
+    // The reach beyond contact a live bridge (history h, h[0] > 0) needs: its wall feature is
+    // reported up to gap reachMargin x s_c, so the gap >= s_c of its rupture is seen (the force
+    // loop queries a particle's walls with the largest reach of its own bridges, not the global
+    // range(); beyond that, a point without a bridge adds nothing).
+    DEM_INLINE static double liveReach(const double* h) { return reachMargin * h[3]; }
+
     DEM_INLINE static bool apply(const ContactGeometry& g, const PairCoeffs&, double* h, ContactForce& f) {
         if (!(h[0] > 0.0)) return false;  // no bridge (a touching pair is kept by the law anyway)
         const double gap = -g.delta;
