@@ -217,9 +217,10 @@ void System::readCheckpoint(const std::string& path) {
     const std::string law = r.str();
     const int nMat = r.get<std::int32_t>(), H = r.get<std::int32_t>();
     if (law != s.lawName || nMat != s.nMat || H != s.H)
-        throw InputError("checkpoint '" + path + "' was written with contact law " + law + " and " +
-                         std::to_string(nMat) + " materials; this scene has " + s.lawName + " and " +
-                         std::to_string(s.nMat));
+        throw InputError("checkpoint '" + path + "' was written with contact law " + law + ", " +
+                         std::to_string(nMat) + " materials and " + std::to_string(H) +
+                         " history doubles per contact; this scene has " + s.lawName + ", " +
+                         std::to_string(s.nMat) + " and " + std::to_string(s.H));
     s.time = r.get<double>();
     s.step = r.get<std::int64_t>();
     const double dt = r.get<double>();

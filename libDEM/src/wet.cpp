@@ -89,6 +89,14 @@ void reachFromFilms(const System::State& s, double& pairReach, double& wallReach
     }
 }
 
+// The first bridge of a material pair fixes the R* whose viscous coefficients at contact the
+// force pass reuses (wet_slot_force; R* = R/2 as there). Serial pass only.
+void keepContactViscous(WetRuntime& rt, int pm, double R) {
+    bridge::ContactViscous& cv = rt.contactViscous[static_cast<std::size_t>(pm)];
+    const bridge::ViscousParams& v = rt.pair[static_cast<std::size_t>(pm)].viscous;
+    if (cv.Rstar < 0.0 && v.viscosity > 0.0) cv = bridge::contact_viscous(v, 0.5 * R);
+}
+
 }  // namespace
 
 void wetUpdateRange(System::State& s, double pairReach, double wallReach) {
@@ -157,6 +165,7 @@ void wetSetup(System::State& s) {
     };
     w.rt.nMat = nMat;
     w.rt.pair.resize(static_cast<std::size_t>(nMat) * nMat);
+    w.rt.contactViscous.assign(static_cast<std::size_t>(nMat) * nMat, bridge::ContactViscous{});
     w.rt.minFilmVolume = c.minFilmVolume;
     w.rt.minFilmThickness = c.minFilmThickness;
     w.rt.wallBridges = c.wallBridges;
@@ -258,12 +267,15 @@ void wetPostForces(System::State& s) {
                 s.active[k] = 0;
                 ++w.ruptures;
             } else {
-                const bridge::WetContactParams& P = w.rt.at(p.material[i], p.material[j]);
-                const bridge::LiquidTransfer t = bridge::form_bridge(P.formation, p.radius[i], p.radius[j], L[i], L[j], b);
+                const int pm = p.material[i] * w.rt.nMat + p.material[j];
+                const bridge::WetContactParams& P = w.rt.pair[pm];
+                bridge::LiquidTransfer t = bridge::form_bridge(P.formation, p.radius[i], p.radius[j], L[i], L[j], b);
                 if (!t.bridge.active) continue;
                 L[i] = t.film_i;
                 L[j] = t.film_j;
+                t.bridge.contact_force = bridge::bridge_contact_force(P, t.bridge, p.radius[i], p.radius[j], w.rt.cosTheta[pm]);
                 bridge::pack(t.bridge, h + off);
+                keepContactViscous(w.rt, pm, bridge::effective_radius(p.radius[i], p.radius[j]));
                 ++w.formations;
                 pairReach = std::max(pairReach, kReachMargin * t.bridge.rupture_gap);
             }
@@ -285,11 +297,14 @@ void wetPostForces(System::State& s) {
                 std::fill(h, h + H, 0.0);
                 ++w.ruptures;
             } else {
-                const bridge::WetContactParams& P = w.rt.at(p.material[i], e.wallMaterial);
-                const bridge::LiquidTransfer t = bridge::form_wall_bridge(P.formation, p.radius[i], L[i], b);
+                const int pm = p.material[i] * w.rt.nMat + e.wallMaterial;
+                const bridge::WetContactParams& P = w.rt.pair[pm];
+                bridge::LiquidTransfer t = bridge::form_wall_bridge(P.formation, p.radius[i], L[i], b);
                 if (!t.bridge.active) continue;
                 L[i] = t.film_i;
+                t.bridge.contact_force = bridge::bridge_contact_force(P, t.bridge, p.radius[i], 0.0, w.rt.cosTheta[pm]);
                 bridge::pack(t.bridge, h + off);
+                keepContactViscous(w.rt, pm, bridge::effective_radius(p.radius[i], kInf));
                 ++w.formations;
                 wallReach = std::max(wallReach, kReachMargin * t.bridge.rupture_gap);
             }

@@ -67,6 +67,9 @@ struct BridgeState {
     double from_i = 0.0;      // liquid drawn from particle i's film at formation [m^3]
     double from_j = 0.0;      // ... from particle j's film (0 for a wall)
     double rupture_gap = 0.0; // s_c = (1 + theta/2) V^(1/3) (Lian 1993), cached at formation [m]
+    // capillary force of the bridge at contact (gap <= 0, where every model evaluates gap 0) [N],
+    // cached at formation by the contact loop's serial pass (src/wet.cpp); 0: not cached, computed
+    double contact_force = 0.0;
     bool active = false;
 };
 

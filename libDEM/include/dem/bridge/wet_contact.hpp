@@ -52,39 +52,69 @@ struct WetSlotForce {
     double capillary = 0.0;
 };
 
+// The viscous coefficients of eqs. (5)-(6) at gaps up to h_min (h_eff = h_min: a touching
+// bridge) for one reduced radius R*, kept by the caller (the contact loop keeps one per material
+// pair, src/wet.cpp); R* < 0: none.
+struct ContactViscous {
+    double Rstar = -1.0;
+    double cn = 0.0;  // viscous_normal_coefficient(R*, 0, eta, h_min)
+    double ct = 0.0;  // viscous_tangential_coefficient(R*, 0, eta, h_min)
+};
+inline ContactViscous contact_viscous(const ViscousParams& p, double Rstar)
+{
+    return {Rstar, viscous_normal_coefficient(Rstar, 0.0, p.viscosity, p.min_gap),
+            viscous_tangential_coefficient(Rstar, 0.0, p.viscosity, p.min_gap)};
+}
+
 // cos_theta: cos(p.capillary.contact_angle) if the caller keeps it (the contact loop does, per
-// material pair); NaN: computed here.
+// material pair); NaN: computed here. cv: the coefficients at gap <= h_min for one R*, used
+// when the pair's R* is that one (the same expressions, so the same bits); nullptr: computed.
 inline WetSlotForce wet_slot_force(const WetContactParams& p, const BridgeState& b, double Ri, double Rj,
                                    double gap, double vn, const Vec3& vt,
-                                   double cos_theta = std::numeric_limits<double>::quiet_NaN())
+                                   double cos_theta = std::numeric_limits<double>::quiet_NaN(),
+                                   const ContactViscous* cv = nullptr)
 {
     WetSlotForce f;
     if (!b.active || gap >= b.rupture_gap) return f;
     const double Rjj = Rj > 0.0 ? Rj : std::numeric_limits<double>::infinity();
     const double R = effective_radius(Ri, Rjj);
-    f.capillary = cos_theta == cos_theta
+    // at contact the bridge's cached force (bridge_contact_force at formation: the same bits)
+    f.capillary = gap <= 0.0 && b.contact_force > 0.0 ? b.contact_force
+                  : cos_theta == cos_theta
                       ? capillary_force_within_range(p.capillary, cos_theta, R, gap, b.volume, b.rupture_gap)
                       : capillary_force_within_range(p.capillary, R, gap, b.volume);
     f.fn = -f.capillary;
     if (p.viscous.viscosity > 0.0) {
         const double Rs = 0.5 * R;
+        const bool known = cv && gap <= p.viscous.min_gap && Rs == cv->Rstar;  // h_eff = h_min
         if (p.viscous.normal)
-            f.fn -= viscous_normal_coefficient(Rs, gap, p.viscous.viscosity, p.viscous.min_gap) * vn;
+            f.fn -= (known ? cv->cn : viscous_normal_coefficient(Rs, gap, p.viscous.viscosity, p.viscous.min_gap)) * vn;
         if (p.viscous.tangential)
-            f.ft = -viscous_tangential_coefficient(Rs, gap, p.viscous.viscosity, p.viscous.min_gap) * vt;
+            f.ft = -(known ? cv->ct : viscous_tangential_coefficient(Rs, gap, p.viscous.viscosity, p.viscous.min_gap)) * vt;
     }
     return f;
 }
 
+// The capillary force of bridge b at contact (gap 0; every model evaluates an overlap as gap 0),
+// by the expression wet_slot_force uses, so the cached value has its bits. Rj <= 0: a wall.
+inline double bridge_contact_force(const WetContactParams& p, const BridgeState& b, double Ri, double Rj,
+                                   double cos_theta)
+{
+    if (!b.active) return 0.0;
+    const double R = effective_radius(Ri, Rj > 0.0 ? Rj : std::numeric_limits<double>::infinity());
+    return capillary_force_within_range(p.capillary, cos_theta, R, 0.0, b.volume, b.rupture_gap);
+}
+
 // BridgeState as per-contact history doubles (the dry core keeps historySize doubles per pair,
 // zero-initialised, which is an inactive bridge).
-inline constexpr int bridge_history_size = 4;
+inline constexpr int bridge_history_size = 5;
 inline void pack(const BridgeState& b, double* h)
 {
     h[0] = b.active ? b.volume : 0.0;
     h[1] = b.from_i;
     h[2] = b.from_j;
     h[3] = b.rupture_gap;
+    h[4] = b.contact_force;
 }
 inline BridgeState unpack(const double* h)
 {
@@ -93,6 +123,7 @@ inline BridgeState unpack(const double* h)
     b.from_i = h[1];
     b.from_j = h[2];
     b.rupture_gap = h[3];
+    b.contact_force = h[4];
     b.active = h[0] > 0.0;
     return b;
 }

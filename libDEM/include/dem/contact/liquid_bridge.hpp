@@ -11,7 +11,7 @@
 //    (rupture_bridge / rupture_wall_bridge: liquid back to the films), so 1 and T threads
 //    take the same decisions from the same state and liquid is conserved to round-off.
 //
-// History: the 4 doubles of bridge::pack (volume, from_i, from_j, rupture_gap); all zero = no
+// History: the 5 doubles of bridge::pack (volume, from_i, from_j, rupture_gap, contact_force); all zero = no
 // bridge. Range: PairCoeffs::adhesion[0] is the pair reach and adhesion[1] the wall reach [m],
 // both written by System from the largest possible rupture distance (and raised when a larger
 // bridge forms); the liquidBridge slot owns these two entries, its parameters are in
@@ -38,6 +38,9 @@ struct WetRuntime {
     std::vector<bridge::WetContactParams> pair;  // nMat x nMat (material pair; walls use their material)
     std::vector<double> cosTheta;                // nMat x nMat: cos of pair[].capillary.contact_angle
     std::vector<std::unique_ptr<bridge::ToroidalTable>> tables;  // one per distinct contact angle
+    // nMat x nMat: the viscous coefficients of a touching bridge for the R* of the pair's first
+    // bridge (set in the serial pass, src/wet.cpp; read by the parallel force pass)
+    std::vector<bridge::ContactViscous> contactViscous;
     const double* liquid = nullptr;  // Particles::liquid
     double minFilmVolume = 0.0, minFilmThickness = 0.0;
     bool wallBridges = true;
@@ -75,7 +78,8 @@ struct AdhesionLiquidBridge {
         const WetRuntime& W = *static_cast<const WetRuntime*>(g.user);
         const bridge::BridgeState b = bridge::unpack(h);
         const int pm = g.mi * W.nMat + g.mj;
-        const bridge::WetSlotForce w = bridge::wet_slot_force(W.pair[pm], b, g.Ri, g.Rj, gap, g.vn, g.vt, W.cosTheta[pm]);
+        const bridge::WetSlotForce w = bridge::wet_slot_force(W.pair[pm], b, g.Ri, g.Rj, gap, g.vn, g.vt, W.cosTheta[pm],
+                                                                &W.contactViscous[pm]);
         f.fn += w.fn;
         f.ft += w.ft;
         return true;
