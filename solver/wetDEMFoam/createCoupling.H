@@ -129,3 +129,11 @@ bool faceFluxVelocity = false;
     }
     Info<< "cell velocity: " << cv << endl;
 }
+
+// Face fluxes from the momentum equation at the faces (PIMPLE keyword
+// faceMomentum, default no; see pEqn.H): the drag coefficient interpolated
+// as the series resistance of the two half cells, so that a face where eps
+// jumps (a bed's support and surface) carries the drag of its half cells
+const bool faceMomentum =
+    mesh.solutionDict().subDict("PIMPLE").getOrDefault<Switch>("faceMomentum", false);
+Info<< "face momentum: " << (faceMomentum ? "yes" : "no") << endl;
