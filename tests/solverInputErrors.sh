@@ -25,6 +25,7 @@ check ErgunNegativeD   'sed -i "s/type        fixedCoefficient;.*/type Ergun; d 
 check missingK         'rm 0/K' '0/K' 'fixedCoefficient'
 check missingFluidKey  'sed -i "/^fluid/d" constant/couplingProperties' 'couplingProperties' 'fluid'
 check unknownFluid     'sed -i "s/^fluid .*/fluid air;/" constant/couplingProperties' 'Keyword fluid = air' 'none volumeAveraged'
+check unknownFaceMom   'sed -i "/^PIMPLE/,/^{/ s/^{/{ faceMomentum maybe;/" system/fvSolution' 'faceMomentum = maybe' 'fvSolution' 'yes no'
 check unknownCellVel   'sed -i "/^PIMPLE/,/^{/ s/^{/{ cellVelocity faceFluxx;/" system/fvSolution' 'cellVelocity = faceFluxx' 'fvSolution' 'cellGradient faceFlux'
 
 echo "solverInputErrors: $fails failed"

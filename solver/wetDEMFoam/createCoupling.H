@@ -134,6 +134,18 @@ bool faceFluxVelocity = false;
 // faceMomentum, default no; see pEqn.H): the drag coefficient interpolated
 // as the series resistance of the two half cells, so that a face where eps
 // jumps (a bed's support and surface) carries the drag of its half cells
-const bool faceMomentum =
-    mesh.solutionDict().subDict("PIMPLE").getOrDefault<Switch>("faceMomentum", false);
-Info<< "face momentum: " << (faceMomentum ? "yes" : "no") << endl;
+bool faceMomentum = false;
+{
+    const dictionary& pimpleDict = mesh.solutionDict().subDict("PIMPLE");
+    const word fm(pimpleDict.getOrDefault<word>("faceMomentum", "no"));
+    const Switch sw(fm, true);
+    if (!sw.valid())
+    {
+        FatalIOErrorInFunction(pimpleDict)
+            << "Keyword faceMomentum = " << fm << " in " << pimpleDict.name()
+            << " is not valid. Valid choices are (yes no)"
+            << exit(FatalIOError);
+    }
+    faceMomentum = sw;
+    Info<< "face momentum: " << (faceMomentum ? "yes" : "no") << endl;
+}
