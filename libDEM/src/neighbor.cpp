@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <unordered_map>
 
 namespace dem {
@@ -32,6 +33,29 @@ void assignThreadBuffers(System::State& s) {
 }
 
 namespace {
+
+// A growable output array of trivially copyable values that, unlike std::vector::resize, does not
+// zero what it appends: the candidate scan writes every candidate and keeps the accepted ones.
+template <class T>
+class ScanBuffer {
+public:
+    // room for `extra` more values after the first `used`
+    T* room(std::size_t used, std::size_t extra) {
+        if (used + extra > cap_) {
+            const std::size_t cap = std::max(2 * cap_, used + extra);
+            std::unique_ptr<T[]> d(new T[cap]);
+            std::copy(d_.get(), d_.get() + used, d.get());
+            d_.swap(d);
+            cap_ = cap;
+        }
+        return d_.get();
+    }
+    const T* data() const { return d_.get(); }
+
+private:
+    std::unique_ptr<T[]> d_;
+    std::size_t cap_ = 0;
+};
 
 // Bin positions into cells; order = particle indices sorted by cell (stable).
 void binCells(System::State& s, const std::vector<Vec3>& X, double cs, Vec3& lo, int dims[3]) {
@@ -88,7 +112,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     // 1. snapshot the old list by global ids
     const std::size_t oldN = restoring ? 0 : std::min(s.listN, p.size());
     std::vector<Index> oldStart;
-    std::vector<GlobalId> oldPartner;
+    std::vector<GlobalId> oldPartner;  // read for active pairs only
     std::vector<double> oldHist;
     std::vector<std::uint8_t> oldActive;
     std::vector<Index> oldNearPos;
@@ -99,8 +123,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
         oldStart.swap(s.start);
         oldActive.swap(s.active);
         oldHist.swap(s.hist);
-        oldPartner.resize(s.nbr.size());
-        for (std::size_t k = 0; k < s.nbr.size(); ++k) oldPartner[k] = oldActive[k] ? p.id[s.nbr[k]] : -1;
+        oldPartner.swap(s.nbrId);
         oldNearPos.assign(oldN, -1);
         for (std::size_t q = 0; q < s.wallNear.size(); ++q)
             if (static_cast<std::size_t>(s.wallNear[q]) < oldN) oldNearPos[s.wallNear[q]] = static_cast<Index>(q);
@@ -130,6 +153,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     const std::size_t N = p.size();
     s.start.assign(N + 1, 0);
     s.nbr.clear();
+    s.nbrId.clear();
     s.hist.clear();
     s.active.clear();
     s.wallNear.clear();
@@ -181,7 +205,10 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     // 4. half list, rows in contiguous per-thread chunks concatenated in order
     const std::vector<Vec3>& X = restoring ? s.x0 : p.x;
     const int nt = s.nThreads;
-    std::vector<std::vector<Index>> part(nt);
+    // per thread: partner index and global id of the accepted candidates, and how many
+    std::vector<ScanBuffer<Index>> part(nt);
+    std::vector<ScanBuffer<GlobalId>> partId(nt);
+    std::vector<std::size_t> partN(nt, 0);
     const bool ranged = s.kernel->adhesionEnabled && s.maxExtraRange > 0.0;
     // Adhesion with state (liquid bridges): a pair needs the reach beyond contact only while it
     // holds a bridge, and a bridge forms at contact. So the list takes a pair within contact +
@@ -233,8 +260,11 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     {
         const int t = omp_get_thread_num();
         const std::size_t b = N * t / nt, e = N * (t + 1) / nt;
-        std::vector<Index>& out = part[t];
-        out.reserve((e - b) * 8);
+        ScanBuffer<Index>& outIdx = part[t];
+        ScanBuffer<GlobalId>& outId = partId[t];
+        std::size_t n = 0;  // accepted so far
+        outIdx.room(0, (e - b) * 8);
+        outId.room(0, (e - b) * 8);
         for (std::size_t i = b; i < e; ++i) {
             const Index c = cellOf[i];
             const int cx = c % dims[0], cy = (c / dims[0]) % dims[1], cz = c / (dims[0] * dims[1]);
@@ -242,25 +272,25 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
             const Vec3 xi = X[i];
             const double Ri = RAD[i];
             const GlobalId idi = ID[i];
-            const Index before = static_cast<Index>(out.size());
+            const std::size_t before = n;
             for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, dims[2] - 1); ++z) {
                 for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, dims[1] - 1); ++y) {
                     // the three cells along x are contiguous in the cell order
                     const Index row = (z * dims[1] + y) * dims[0];
                     const Index mb = cellStart[row + x0], me = cellStart[row + x1 + 1];
+                    Index* o = outIdx.room(n, me - mb);
+                    GlobalId* oid = outId.room(n, me - mb);
                     if (ranged) {
                         // the adhesion reach of the pair from the nMat x nMat table (the slot's
                         // range(), kept there by the wet set-up), branch-free as below
                         const double* rowRange = EXTRA + MATI[i] * nMat;
-                        std::size_t n = out.size();
-                        out.resize(n + (me - mb));
-                        Index* o = out.data();
                         if (!bridgedOnly) {
                             for (Index m = mb; m < me; ++m) {
                                 const double rc = Ri + CR[m] + rowRange[CMAT[m]];
                                 const Vec3 dd = xi - CX[m];
                                 const bool take = (CID[m] > idi) & (dd.squaredNorm() < rc * rc);
                                 o[n] = cellOrder[m];
+                                oid[n] = CID[m];
                                 n += take;
                             }
                         } else {
@@ -273,33 +303,35 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                                 bool take = (CID[m] > idi) & (d2 < rt * rt);
                                 if (!take && bb != be && CID[m] > idi && d2 < rc * rc) take = std::find(bb, be, CID[m]) != be;
                                 o[n] = cellOrder[m];
+                                oid[n] = CID[m];
                                 n += take;
                             }
                         }
-                        out.resize(n);
                     } else {
                         // branch-free: write every candidate, advance only over the accepted ones
-                        std::size_t n = out.size();
-                        out.resize(n + (me - mb));
-                        Index* o = out.data();
                         for (Index m = mb; m < me; ++m) {
                             const double rc = Ri + CR[m];
                             const Vec3 dd = xi - CX[m];
                             const bool take = (CID[m] > idi) & (dd.squaredNorm() < rc * rc);
                             o[n] = cellOrder[m];
+                            oid[n] = CID[m];
                             n += take;
                         }
-                        out.resize(n);
                     }
                 }
             }
             // the row order is the cell walk's: deterministic for a given state (restart-safe)
-            rowCount[i] = static_cast<Index>(out.size()) - before;
+            rowCount[i] = static_cast<Index>(n - before);
         }
+        partN[t] = n;
     }
     for (std::size_t i = 0; i < N; ++i) s.start[i + 1] += s.start[i];
     s.nbr.reserve(s.start[N]);
-    for (int t = 0; t < nt; ++t) s.nbr.insert(s.nbr.end(), part[t].begin(), part[t].end());
+    s.nbrId.reserve(s.start[N]);
+    for (int t = 0; t < nt; ++t) {
+        s.nbr.insert(s.nbr.end(), part[t].data(), part[t].data() + partN[t]);
+        s.nbrId.insert(s.nbrId.end(), partId[t].data(), partId[t].data() + partN[t]);
+    }
     s.hist.assign(static_cast<std::size_t>(s.start[N]) * H, 0.0);
     s.active.assign(s.start[N], 0);
 
@@ -312,7 +344,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                 if (!oldActive[ok]) continue;
                 const GlobalId pid = oldPartner[ok];
                 for (Index k = s.start[i]; k < s.start[i + 1]; ++k) {
-                    if (p.id[s.nbr[k]] == pid) {
+                    if (s.nbrId[k] == pid) {
                         s.active[k] = 1;
                         std::copy(oldHist.begin() + static_cast<std::size_t>(ok) * H,
                                   oldHist.begin() + static_cast<std::size_t>(ok + 1) * H,

@@ -91,6 +91,7 @@ struct System::State {
     // neighbour list (half list, pair stored in the row of the smaller global id)
     std::vector<Index> start;  // N+1
     std::vector<Index> nbr;
+    std::vector<GlobalId> nbrId;  // the partner's global id per list pair (carries histories at the next build)
     std::vector<double> hist;  // H per pair
     std::vector<std::uint8_t> active;
     std::vector<Vec3> x0;      // positions at the last build
