@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
     int threads = 1;
     std::string stl, vtk, save, load, final;
     long staticSteps = 2000;
+    bool relative = true;
     for (int a = 1; a + 1 < argc; a += 2) {
         const std::string k = argv[a];
         if (k == "-n") n = std::atol(argv[a + 1]);
@@ -65,8 +66,9 @@ int main(int argc, char** argv) {
         else if (k == "-load") load = argv[a + 1];  // start from a settled checkpoint
         else if (k == "-final") final = argv[a + 1];  // checkpoint at the end (bitwise comparisons of builds)
         else if (k == "-static") staticSteps = std::atol(argv[a + 1]);
+        else if (k == "-rebuild") relative = std::string(argv[a + 1]) != "absolute";  // relative | absolute
         else {
-            std::fprintf(stderr, "unknown option %s; valid: -n -E -threads -settle -discharge -static -stl -vtk -skin -save -load -final\n", k.c_str());
+            std::fprintf(stderr, "unknown option %s; valid: -n -E -threads -settle -discharge -static -stl -vtk -skin -save -load -final -rebuild\n", k.c_str());
             return 2;
         }
     }
@@ -74,6 +76,7 @@ int main(int argc, char** argv) {
     SystemConfig cfg;
     cfg.threads = threads;
     cfg.skin = skin;
+    cfg.relativeRebuild = relative;
     cfg.timeStepFraction = 0.2;
     cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);  // 0.2 of Rayleigh for d = 2 mm
     System sys(cfg);
@@ -145,6 +148,7 @@ int main(int argc, char** argv) {
                 staticSteps, rateStatic, sys.diagnostics().contacts, sys.diagnostics().wallContacts, sys.neighbourPairs(),
                 sys.neighbourBuilds() - buildsBefore);
     const long buildsDis = sys.neighbourBuilds();
+    const long avoidedDis = sys.neighbourBuildsAvoided();
     if (!vtk.empty()) sys.writeVTP(vtk + "/settled.vtp");
 
     // discharge
@@ -169,9 +173,10 @@ int main(int argc, char** argv) {
     const double W = m / (tB - tA);
     // Beverloo: W = C rho_b sqrt(g) (D - k d)^2.5, C 0.58, k 1.5, rho_b = 0.6 rho
     const double Wb = 0.58 * 0.6 * 7400 * std::sqrt(9.81) * std::pow(0.016 - 1.5 * d, 2.5);
-    std::printf("discharge: %ld steps, %.3e particle-steps/s, %ld builds, %zu particles left, %zu out; mass flow %.4f kg/s "
-                "(Beverloo C=0.58 k=1.5 rho_b=0.6 rho: %.4f kg/s)\n",
-                dischargeSteps, rateDis, sys.neighbourBuilds() - buildsDis, sys.size(), sys.outletLog().size(), W, Wb);
+    std::printf("discharge: %ld steps, %.3e particle-steps/s, %ld builds (%ld steps past skin/2 without one), %zu particles "
+                "left, %zu out; mass flow %.4f kg/s (Beverloo C=0.58 k=1.5 rho_b=0.6 rho: %.4f kg/s)\n",
+                dischargeSteps, rateDis, sys.neighbourBuilds() - buildsDis, sys.neighbourBuildsAvoided() - avoidedDis,
+                sys.size(), sys.outletLog().size(), W, Wb);
     if (!final.empty()) sys.writeCheckpoint(final);
     const double peak = peakRssMB();
     std::printf("memory: peak RSS %.1f MB, %.0f bytes per particle (peak - baseline %.1f MB)\n", peak,

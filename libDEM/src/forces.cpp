@@ -428,7 +428,10 @@ void forcesKernel(System::State& s) {
     double maxRatio = 0.0;
     long nc = 0, nw = 0;
     int badWallMaterial = 0, wallOverflow = 0;
-    const double skipBound = s.lastMaxDisp + s.wallDisp;  // nobody moved farther since the build
+    // a near particle is not queried while its clearance at the build exceeds its own travel since
+    // (the list may outlive a travel of half the skin elsewhere: listStillValid)
+    const Vec3* X0 = s.x0.size() == p.size() ? s.x0.data() : nullptr;
+    const double wallDisp = s.wallDisp;
     // adhesion slots with per-particle state (liquid bridges): their tables, and per-thread lists
     // of the contacts that need the serial pass after this one (formation, rupture)
     const void* user = s.adhesionData;
@@ -493,7 +496,8 @@ void forcesKernel(System::State& s) {
                 }
             }
             const bool bridged = bridgeReach > 0.0;
-            if (s.wallClear[q] > skipBound && !bridged) {
+            const double room = s.wallClear[q] - wallDisp;  // what the particle may still travel
+            if (X0 && room > 0.0 && (X[i] - X0[i]).squaredNorm() < room * room && !bridged) {
                 s.wallCount[q] = 0;  // cannot touch yet: no query
                 continue;
             }

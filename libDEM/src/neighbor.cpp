@@ -58,7 +58,7 @@ private:
 };
 
 // Bin positions into cells; order = particle indices sorted by cell (stable).
-void binCells(System::State& s, const std::vector<Vec3>& X, double cs, Vec3& lo, int dims[3]) {
+void binCells(System::State& s, const std::vector<Vec3>& X, double cs, Vec3& lo, int dims[3], Vec3& invOut) {
     const std::size_t N = X.size();
     Vec3 hi;
     lo = X[0];
@@ -80,6 +80,7 @@ void binCells(System::State& s, const std::vector<Vec3>& X, double cs, Vec3& lo,
     }
     const double inv[3] = {dims[0] / std::max(ext[0], 1e-300), dims[1] / std::max(ext[1], 1e-300),
                            dims[2] / std::max(ext[2], 1e-300)};
+    invOut = Vec3(inv[0], inv[1], inv[2]);
     const std::size_t nc = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
     s.cellOf.resize(N);
     s.cellStart.assign(nc + 1, 0);
@@ -108,7 +109,18 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     const int H = s.H;
     constexpr int MW = System::State::maxWall;
 
-    const double movedSinceBuild = s.lastMaxDisp + s.wallDisp;
+    // how far the particles that were not wall candidates moved since the last build (they are
+    // not queried again until the accumulated bound nears the candidate skin); before removals
+    double candMoved = 0.0;
+    if (!restoring && s.walls.size() > 0 && s.x0.size() >= std::min(s.listN, p.size()) &&
+        s.wallCand.size() >= std::min(s.listN, p.size())) {
+        const std::size_t n0 = std::min(s.listN, p.size());
+        for (std::size_t i = 0; i < n0; ++i)
+            if (!s.wallCand[i]) candMoved = std::max(candMoved, (p.x[i] - s.x0[i]).squaredNorm());
+        candMoved = std::sqrt(candMoved) + s.wallDisp;
+    } else {
+        candMoved = 1e300;
+    }
     // 1. snapshot the old list by global ids
     const std::size_t oldN = restoring ? 0 : std::min(s.listN, p.size());
     std::vector<Index> oldStart;
@@ -186,7 +198,9 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     const double cut = 2.0 * rmax + s.maxExtraRange + s.skin;
     Vec3 lo;
     int dims[3];
-    binCells(s, restoring ? s.x0 : p.x, cut, lo, dims);
+    binCells(s, restoring ? s.x0 : p.x, cut, lo, dims, s.gridInv);
+    s.gridLo = lo;
+    for (int d = 0; d < 3; ++d) s.gridDims[d] = dims[d];
     if (!restoring && s.cfg.sortEvery > 0 && s.builds % s.cfg.sortEvery == 0) {
         p.permute(s.cellOrder);
         std::vector<Index> np(N);
@@ -358,9 +372,10 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
 
     // 6. particles near walls (within skin + range), with their wall histories; only the
     //    wall candidates are queried
+    s.wallSlack.assign(N, 1e300);  // no walls
     if (s.walls.size() > 0) {
         const double candSkin = 5.0 * s.skin;
-        s.candDisp = restoring || s.wallCand.size() < oldN || oldN == 0 ? 1e300 : s.candDisp + movedSinceBuild;
+        s.candDisp = restoring || s.wallCand.size() < oldN || oldN == 0 ? 1e300 : s.candDisp + candMoved;
         std::vector<std::uint8_t> cand(N, 1);
         const bool full = !(s.candDisp <= candSkin - 1.5 * s.skin);
         if (!full)
@@ -372,6 +387,9 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
         // bridge while it cannot touch: a bridge forms only at contact, so no reach is needed)
         std::vector<double> clear(N, 1e300), touchClear(N, 1e300);
         const double nearSkin = 0.5 * s.skin;
+        // candidates are queried up to the skin: the wall slack of listStillValid is the
+        // clearance up to the skin (non-candidates are >= 1.5 skin away, see `full`)
+        const double candRange = full ? candSkin : s.skin;
 #pragma omp parallel num_threads(nt)
         {
             std::vector<WallContactPoint>& buf = s.qBuf[omp_get_thread_num()];
@@ -380,7 +398,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                 if (!cand[i]) continue;
                 buf.clear();
                 const double reach = s.wallRange[p.material[i]];
-                s.walls.query(X[i], p.radius[i], (full ? candSkin : nearSkin) + reach, buf);
+                s.walls.query(X[i], p.radius[i], candRange + reach, buf);
                 if (full) cand[i] = !buf.empty();
                 for (const WallContactPoint& pt : buf) {
                     clear[i] = std::min(clear[i], pt.distance - p.radius[i] - reach);
@@ -393,11 +411,16 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
             ++s.fullWallQueries;
         }
         s.wallCand.swap(cand);
-        for (std::size_t i = 0; i < N; ++i)
+        s.wallSlack.assign(N, s.skin);
+        for (std::size_t i = 0; i < N; ++i) {
             if (clear[i] < nearSkin) {
                 s.wallNear.push_back(static_cast<Index>(i));
                 s.wallClear.push_back(touchClear[i]);
+                s.wallSlack[i] = nearSkin;  // its cache holds what lies within half the skin
+            } else {
+                s.wallSlack[i] = std::min(clear[i], s.skin);
             }
+        }
         const std::size_t nn = s.wallNear.size();
         // the near-wall cache: what lies within reach + nearSkin now is all a near particle can
         // touch (or bridge to) before the next build; a little more for the round-off of moved walls

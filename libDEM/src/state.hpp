@@ -5,6 +5,7 @@
 #include "dem/contact_network.hpp"
 #include "dem/system.hpp"
 
+#include <array>
 #include <memory>
 
 #include <cstdint>
@@ -99,6 +100,15 @@ struct System::State {
     long builds = 0;
     std::size_t listN = 0;     // particle count the list was built for
     std::vector<Index> cellStart, cellOf, cellOrder;
+    // the cell grid of the last build (list_validity.cpp bins the current positions into it)
+    Vec3 gridLo = Vec3::Zero(), gridInv = Vec3::Zero();
+    int gridDims[3] = {0, 0, 0};
+    // per particle: how far it may move before it could reach a wall the build did not see
+    // (half the skin near a wall, the skin or the clearance elsewhere)
+    std::vector<double> wallSlack;
+    long buildsAvoided = 0;                       // steps past half the skin without a build
+    std::vector<Vec3> blockLo, blockHi;           // scratch of listStillValid
+    std::vector<std::array<int, 3>> fastCells;    // cells of the fast particles
 
     // walls near particles (found at the build, within skin + range)
     static constexpr int maxWall = 8;
@@ -208,6 +218,9 @@ void wetFilmOfNewParticle(System::State& s, Index i);
 
 // Neighbour list build with history transfer (neighbor.cpp).
 void buildNeighbourList(System::State& s);
+// Whether the list is still exact after a particle moved more than half the skin: the relative
+// displacements around the fast particles (list_validity.cpp).
+bool listStillValid(System::State& s);
 void assignThreadBuffers(System::State& s);
 
 }  // namespace dem

@@ -42,6 +42,7 @@ double System::dt() const { return s_->dt; }
 TimeStepInfo System::timeStepInfo() const { return s_->tsInfo; }
 const std::vector<OutletRecord>& System::outletLog() const { return s_->outletLog; }
 long System::neighbourBuilds() const { return s_->builds; }
+long System::neighbourBuildsAvoided() const { return s_->buildsAvoided; }
 std::size_t System::neighbourPairs() const { return s_->nbr.size(); }
 const std::string& System::lawName() const { return s_->lawName; }
 void System::invalidateNeighbours() { s_->needRebuild = true; }
@@ -468,7 +469,7 @@ void System::step(long n) {
         s.lastMaxDisp = sameList ? std::sqrt(maxd2) : 1e300;
         // wet: particles about to leave rupture their bridges and take their film along
         if (s.wet && s.toRemove.size() > s.wet->detached) wetDetachRemoved(s);
-        if (s.needRebuild || s.lastMaxDisp + s.wallDisp > 0.5 * s.skin) buildNeighbourList(s);
+        if (s.needRebuild || (s.lastMaxDisp + s.wallDisp > 0.5 * s.skin && !listStillValid(s))) buildNeighbourList(s);
         if (s.wet && s.toRemove.empty()) s.wet->detached = 0;
         s.kernel->forces(s);
         if (s.wet) wetPostForces(s);  // bridge formation and rupture, serial, in list order

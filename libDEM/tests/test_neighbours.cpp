@@ -136,3 +136,63 @@ TEST(Neighbours, SortEveryStepVersusNever) {
     EXPECT_GT(sa.diagnostics().contacts, 30);
     EXPECT_LT(worst, 1e-9);
 }
+
+// The relative rebuild test (list_validity.cpp): a cloud that moves as one (2 m/s, spread 1 %)
+// falls onto a bed at rest on a floor. While it falls alone its particles move far more than half
+// the skin but not relative to each other, so builds are skipped; when it reaches the bed the
+// spread of the displacements there is large and the list is rebuilt. At every step the touching
+// pairs equal brute force, and so do the floor contacts, with the relative test on and off. Without
+// the floor the spread of displacements alone decides (with a floor, the wall slack of the falling
+// particles, one skin, binds first).
+TEST(Neighbours, RelativeRebuildExactForACloudFallingOntoABed) {
+    for (int scene = 0; scene < 3; ++scene) {
+        const bool relative = scene < 2, floor = scene != 1;
+        SystemConfig cfg;
+        cfg.dt = 2e-6;
+        cfg.gravity = Vec3::Zero();
+        cfg.skin = 0.05e-3;
+        cfg.sortEvery = 2;
+        cfg.maxOverlapRatio = 100;
+        cfg.relativeRebuild = relative;
+        cfg.log = [](const std::string&) {};
+        System sys(cfg);
+        const int m = sys.materials().add({"m", 1e5, 0.3, 1000});
+        if (floor) sys.walls().addPlane(Vec3(0, 0, 0), Vec3::UnitZ(), m, "floor");
+        std::mt19937_64 rng(11);
+        std::uniform_real_distribution<double> u(-1, 1);
+        const double R = 0.5e-3;
+        // bed: a 8 x 8 x 3 lattice at rest, spacing 2.2 R, its lowest layer 0.02 R above the floor
+        for (int iz = 0; iz < 3; ++iz)
+            for (int iy = 0; iy < 8; ++iy)
+                for (int ix = 0; ix < 8; ++ix)
+                    sys.addParticle(Vec3(2.2 * R * ix, 2.2 * R * iy, 1.02 * R + 2.2 * R * iz), R * (1 + 0.05 * u(rng)), m);
+        // cloud: 8 x 8 x 3 above it (gap 4 mm), falling at 2 m/s with a 1 % spread, offset sideways
+        for (int iz = 0; iz < 3; ++iz)
+            for (int iy = 0; iy < 8; ++iy)
+                for (int ix = 0; ix < 8; ++ix)
+                    sys.addParticle(Vec3(2.2 * R * ix + 0.7 * R, 2.2 * R * iy + 0.4 * R, 0.0105 + 2.3 * R * iz),
+                                    R * (1 + 0.05 * u(rng)), m, Vec3(0.02 * u(rng), 0.02 * u(rng), -2.0 + 0.02 * u(rng)));
+        long checked = 0, wallChecked = 0;
+        for (int k = 0; k < 2200; ++k) {
+            sys.step(1);
+            const Particles& p = sys.particles();
+            std::set<std::pair<GlobalId, GlobalId>> got;
+            for (const ContactRecord& c : sys.contacts()) got.insert({c.id1, c.id2});
+            const auto ref = bruteForce(p);
+            ASSERT_EQ(got, ref) << (relative ? "relative" : "absolute") << " step " << sys.stepCount();
+            long floorRef = 0;
+            for (std::size_t i = 0; i < p.size(); ++i) floorRef += floor && p.x[i].z() < p.radius[i];
+            ASSERT_EQ(sys.diagnostics().wallContacts, floorRef) << "step " << sys.stepCount();
+            checked += static_cast<long>(ref.size());
+            wallChecked += floorRef;
+        }
+        std::printf("%s rebuild%s: %ld builds, %ld steps past skin/2 without one, %ld contact pairs and %ld floor "
+                    "contacts checked\n",
+                    relative ? "relative" : "absolute", floor ? "" : " (no floor)", sys.neighbourBuilds(),
+                    sys.neighbourBuildsAvoided(), checked, wallChecked);
+        EXPECT_GT(checked, 2000);                 // the cloud hit the bed
+        if (floor) EXPECT_GT(wallChecked, 100);   // and the floor
+        if (relative) EXPECT_GT(sys.neighbourBuildsAvoided(), 500);
+        else EXPECT_EQ(sys.neighbourBuildsAvoided(), 0);
+    }
+}

@@ -83,6 +83,7 @@ struct SystemConfig {
     Vec3 gravity = Vec3(0.0, 0.0, -9.81);
     double skin = 0.0;                // Verlet skin [m]; 0: 0.4 x smallest radius
     int sortEvery = 10;               // spatial sort at every n-th neighbour-list build (0: never)
+    bool relativeRebuild = true;      // rebuild on relative displacements (list_validity.cpp); false: max |dx| > skin/2
     double maxOverlapRatio = 0.5;     // guard: stop when delta / min(R_i, R_j) exceeds this
     int threads = 0;                  // OpenMP threads; 0: omp_get_max_threads()
     int minParticlesPerThread = 2000; // use fewer threads on small scenes (thread start-up and barriers cost more)
@@ -208,6 +209,7 @@ public:
     // forces at the current configuration (dem/contact_network.hpp). Empty before the first step.
     std::vector<NetworkContact> contactNetwork(const Region* within = nullptr) const;
     long neighbourBuilds() const;
+    long neighbourBuildsAvoided() const;  // steps past half the skin on which the list was still exact
     std::size_t neighbourPairs() const;
     const std::string& lawName() const;
 
