@@ -39,8 +39,16 @@ bool listStillValid(System::State& s) {
     for (Index i = 0; i < N; ++i) {
         const Vec3 dx = p.x[i] - s.x0[i];
         int c[3];
-        for (int d = 0; d < 3; ++d)
-            c[d] = std::min(std::max(static_cast<int>((p.x[i][d] - s.gridLo[d]) * s.gridInv[d]), 0), s.gridDims[d] - 1);
+        for (int d = 0; d < 3; ++d) {
+            // clamped before the conversion (a float-to-int overflow raises FE_INVALID, which
+            // OpenFOAM traps); one cell along d: the extent may be 0 and its inverse 1e300
+            if (s.gridDims[d] == 1) {
+                c[d] = 0;
+                continue;
+            }
+            const double v = (p.x[i][d] - s.gridLo[d]) * s.gridInv[d];
+            c[d] = v > 0.0 ? (v < s.gridDims[d] - 1 ? static_cast<int>(v) : s.gridDims[d] - 1) : 0;
+        }
         const std::size_t b = (static_cast<std::size_t>(c[2] / 2) * bd[1] + c[1] / 2) * bd[0] + c[0] / 2;
         s.blockLo[b] = s.blockLo[b].cwiseMin(dx);
         s.blockHi[b] = s.blockHi[b].cwiseMax(dx);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <random>
 #include <map>
 #include <set>
@@ -194,5 +195,27 @@ TEST(Neighbours, RelativeRebuildExactForACloudFallingOntoABed) {
         if (floor) EXPECT_GT(wallChecked, 100);   // and the floor
         if (relative) EXPECT_GT(sys.neighbourBuildsAvoided(), 500);
         else EXPECT_EQ(sys.neighbourBuildsAvoided(), 0);
+    }
+}
+
+// A scene whose build grid is flat or a single cell (one particle; two on a line): the relative
+// rebuild test bins moving particles into it with OpenFOAM's floating-point traps on (a
+// float-to-int overflow there raised FE_INVALID in the settlingSphere tutorial).
+TEST(Neighbours, RelativeRebuildOnADegenerateGridRaisesNoTrap) {
+    for (int n : {1, 2}) {
+        SystemConfig cfg;
+        cfg.dt = 1e-5;
+        cfg.gravity = Vec3(0, 0, -9.81);
+        cfg.skin = 0.05e-3;
+        cfg.log = [](const std::string&) {};
+        System sys(cfg);
+        const int m = sys.materials().add({"m", 1e7, 0.3, 7800});
+        sys.walls().addPlane(Vec3(0, 0, -1.0), Vec3::UnitZ(), m, "far floor");
+        for (int i = 0; i < n; ++i) sys.addParticle(Vec3(0.01 * i, 0, 0), 0.5e-3, m, Vec3(0, 0, -1.0));
+        feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+        sys.step(2000);  // 2 cm down: far beyond the skin, far from the floor
+        fedisableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+        EXPECT_GT(sys.neighbourBuildsAvoided(), 100) << n << " particle(s)";
+        EXPECT_LT(sys.particles().x[0].z(), -0.02);
     }
 }
