@@ -94,10 +94,15 @@ void Foam::wetDEM::archMonitor::restart
 )
 {
     // the output up to the restart time (master), its last rows for the
-    // counts if the state is missing
+    // counts if the state is missing. Every row and event file is stamped
+    // with the DEM's time, so the cut is the DEM's time at the checkpoint
+    // plus half its step (the fluid's time + half the fluid step, tmax, kept
+    // an event of the first fluid step after the restart, which the continued
+    // run then wrote again)
     std::string lastEvent, lastStats;
     if (Pstream::master())
     {
+        tmax = min(tmax, sys.time() + 0.5*sys.dt());
         lastEvent = trimRowsAfter(postDir_/"archEvents.dat", tmax, 1);
         lastStats = trimRowsAfter(postDir_/"networkStatistics.dat", tmax);
         pvdSeries dropped;
