@@ -332,6 +332,25 @@ inline void queryDisc(const Wall& w, int id, const Vec3& c, double r, double rea
     out.push_back(cp);
 }
 
+// The contact points of an analytic wall (plane, cylinder/cone, disc) with the sphere (c, r) out to
+// `reach`, c in the wall's body frame; a mesh is queried by its own functions.
+inline void queryAnalytic(const Wall& w, int id, const Vec3& c, double r, double reach,
+                          std::vector<WallContactPoint>& out) {
+    switch (w.type) {
+        case WallType::Plane: queryPlane(w, id, c, r, reach, out); break;
+        case WallType::Cylinder:
+        case WallType::ConeFrustum: queryCone(w, id, c, r, reach, out); break;
+        case WallType::Disc: queryDisc(w, id, c, r, reach, out); break;
+        case WallType::TriangleMesh: break;
+    }
+}
+
+// Points found in the wall's body frame (out[first..]) back into the world frame.
+inline void toWorldFrame(const Wall& w, std::vector<WallContactPoint>& out, std::size_t first) {
+    if (!w.displacement.isZero(0.0))
+        for (std::size_t k = first; k < out.size(); ++k) out[k].point += w.displacement;
+}
+
 }  // namespace
 
 void WallSet::query(const Vec3& c, double r, double range, std::vector<WallContactPoint>& out) const {
@@ -342,18 +361,11 @@ void WallSet::query(const Vec3& c, double r, double range, std::vector<WallConta
         if (!w.active) continue;
         const std::size_t first = out.size();
         const Vec3 cb = c - w.displacement;  // centre in the wall's body frame
-        switch (w.type) {
-            case WallType::Plane: queryPlane(w, id, cb, r, reach, out); break;
-            case WallType::Cylinder:
-            case WallType::ConeFrustum: queryCone(w, id, cb, r, reach, out); break;
-            case WallType::Disc: queryDisc(w, id, cb, r, reach, out); break;
-            case WallType::TriangleMesh:
-                impl_->meshes[std::size_t(w.mesh)]->query(cb, reach, id, w.material, w.velocity, out);
-                break;
-        }
-        if (!w.displacement.isZero(0.0)) {
-            for (std::size_t k = first; k < out.size(); ++k) out[k].point += w.displacement;
-        }
+        if (w.type == WallType::TriangleMesh)
+            impl_->meshes[std::size_t(w.mesh)]->query(cb, reach, id, w.material, w.velocity, out);
+        else
+            queryAnalytic(w, id, cb, r, reach, out);
+        toWorldFrame(w, out, first);
     }
 }
 
@@ -374,13 +386,7 @@ double WallSet::gatherNear(const Vec3& c, double reach, std::vector<WallNearItem
         }
         // r = reach: also a centre up to reach behind a plane (a one-sided wall) is in the cache
         probe.clear();
-        switch (w.type) {
-            case WallType::Plane: queryPlane(w, id, cb, reach, reach, probe); break;
-            case WallType::Cylinder:
-            case WallType::ConeFrustum: queryCone(w, id, cb, reach, reach, probe); break;
-            case WallType::Disc: queryDisc(w, id, cb, reach, reach, probe); break;
-            case WallType::TriangleMesh: break;
-        }
+        queryAnalytic(w, id, cb, reach, reach, probe);
         if (probe.empty()) continue;
         out.push_back({id, -1});
         for (const WallContactPoint& pt : probe) nearest = std::min(nearest, pt.distance);
@@ -399,19 +405,12 @@ void WallSet::queryNear(const Vec3& c, double r, double range, const WallNearIte
         if (w.active) {
             const std::size_t first = out.size();
             const Vec3 cb = c - w.displacement;
-            switch (w.type) {
-                case WallType::Plane: queryPlane(w, id, cb, r, reach, out); break;
-                case WallType::Cylinder:
-                case WallType::ConeFrustum: queryCone(w, id, cb, r, reach, out); break;
-                case WallType::Disc: queryDisc(w, id, cb, r, reach, out); break;
-                case WallType::TriangleMesh:
-                    impl_->meshes[std::size_t(w.mesh)]->queryListed(cb, reach, id, w.material, w.velocity, items + m,
-                                                                    e - m, out);
-                    break;
-            }
-            if (!w.displacement.isZero(0.0)) {
-                for (std::size_t k = first; k < out.size(); ++k) out[k].point += w.displacement;
-            }
+            if (w.type == WallType::TriangleMesh)
+                impl_->meshes[std::size_t(w.mesh)]->queryListed(cb, reach, id, w.material, w.velocity, items + m,
+                                                                e - m, out);
+            else
+                queryAnalytic(w, id, cb, r, reach, out);
+            toWorldFrame(w, out, first);
         }
         m = e;
     }
