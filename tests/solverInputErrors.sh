@@ -28,5 +28,10 @@ check unknownFluid     'sed -i "s/^fluid .*/fluid air;/" constant/couplingProper
 check unknownFaceMom   'sed -i "/^PIMPLE/,/^{/ s/^{/{ faceMomentum maybe;/" system/fvSolution' 'faceMomentum = maybe' 'fvSolution' 'yes no'
 check unknownCellVel   'sed -i "/^PIMPLE/,/^{/ s/^{/{ cellVelocity faceFluxx;/" system/fvSolution' 'cellVelocity = faceFluxx' 'fvSolution' 'cellGradient faceFlux'
 
+# the quick tankFeeding's outlet (solver/coupling/boundaryConditions)
+check orificeCd        'sed -i "s/^ *outlet .*/    outlet { type orificeSharePressure; tankInlet inlet; mainLineFlow 1e-5; orificeDiameter 0.01; Cd 1.5; p0 uniform 0; value uniform 0; }/" 0/p' '0/p' 'orificeSharePressure: Cd 1.5' 'in \(0, 1\]'
+check orificeTankInlet 'sed -i "s/^ *outlet .*/    outlet { type orificeSharePressure; tankInlet lidd; mainLineFlow 1e-5; orificeDiameter 0.01; Cd 0.61; p0 uniform 0; value uniform 0; }/" 0/p' '0/p' 'tankInlet lidd is not a patch' 'inlet'
+check orificeSelf      'sed -i "s/^ *outlet .*/    outlet { type orificeSharePressure; tankInlet outlet; mainLineFlow 1e-5; orificeDiameter 0.01; Cd 0.61; p0 uniform 0; value uniform 0; }/" 0/p' '0/p' 'tankInlet outlet is this patch itself'
+
 echo "solverInputErrors: $fails failed"
 [ $fails = 0 ]
