@@ -1,10 +1,25 @@
 // Volume-averaged momentum, divided by the fluid density. The continuity
-// residual is subtracted (as DPMFoam does) so that the conservative form
-// stays bounded while eps changes.
+// residual r = ddt(eps) + div(epsPhi) is subtracted (as DPMFoam does) so
+// that the conservative form stays bounded while eps changes. The source
+// -r U is linearised after its sign (Patankar 1980, Numerical Heat Transfer
+// and Fluid Flow, the third basic rule: an implicit source part must not
+// lower the diagonal): implicit where r < 0, explicit where r > 0. Implicit
+// everywhere (fvm::Sp) the diagonal per volume is about
+// eps_old/dt - div(epsPhi)/2 + the viscous and drag parts (central
+// differencing), and it went negative where a particle left a
+// cell smaller than itself in one step: tankFeeding, 4 mm grains in the
+// 18 mm hole, an outlet cell's eps 0.3 -> 1 at 0.524 s, div(epsPhi) =
+// 1834 1/s against eps_old/dt = 600 1/s, the diagonal -280 1/s, rAU < 0,
+// and GAMG stopped with a floating-point exception in the p solve
+// (tests/tankFeedingSmallHole.sh).
+const volScalarField continuityResidual
+(
+    "continuityResidual", fvc::ddt(eps) + fvc::div(epsPhi)
+);
 fvVectorMatrix UEqn
 (
     fvm::ddt(eps, U) + fvm::div(epsPhi, U)
-  - fvm::Sp(fvc::ddt(eps) + fvc::div(epsPhi), U)
+  + fvm::SuSp(-continuityResidual, U)
   - fvm::laplacian(epsf*nu, U)
   - fvc::div(eps*nu*dev2(T(fvc::grad(U))))
   + fvm::Sp(Kc, U)
