@@ -11,7 +11,11 @@
 # discharge 0.4-0.7 s (the gate opens at 0.3 s, 0.1 s of acceleration) is
 # within 40 % of Beverloo's scaling of the 25 mm hole's rate to 18 mm,
 # 0.400 kg/s ((18 - 1.5 x 4)/(25 - 1.5 x 4))^2.5 = 0.127 kg/s (measured
-# 0.134 kg/s here, 0.112-0.118 with cell 0.016). About 25 s CPU.
+# 0.134 kg/s here, 0.112-0.118 with cell 0.016). Allrun warns about these
+# hole cells (bin/tankHoleCells.py: 0.52-1.13 particle volumes, below
+# 1/(1 - epsMin) = 1.43), naming caseParameters and the keywords; the same
+# check stays quiet for cell 0.016 (2.8-4.1) and the default case (2 mm
+# grains, 25 mm hole: 8-17). About 25 s CPU.
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/etc/wetDEMFoam.env" || exit 1
 work=$(mktemp -d)
@@ -56,4 +60,32 @@ print("%s discharge rate 0.4-0.7 s %.4f kg/s, Beverloo's scaling %.4f kg/s (tole
       % ("PASS" if ok else "FAIL", rate, expect))
 sys.exit(0 if ok else 1)
 PY
+# the warning of this run, with the keywords that change it
+warn=$(grep "tankHoleCells.py: warning" Allrun.out)
+ok=1
+for re in "smallest cells hold 0\.5[0-9] particle volumes" "1/\(1 - epsMin\) = 1\.43" "epsMin 0\.3 in constant/couplingProperties" \
+          " cell " "holeDiameter" "particleDiameter" "caseParameters" "at least 1\.43 particle volumes"; do
+    echo "$warn" | grep -Eq "$re" || { ok=0; echo "    missing in the warning: $re"; }
+done
+if [ $ok = 1 ]; then
+    echo "PASS Allrun warns about the hole's cells: ${warn:0:150}..."
+else
+    echo "FAIL Allrun's warning about the hole's cells: '$warn'"; fails=$((fails + 1))
+fi
+# no warning for the coarser mesh and for the default case (the tank's radius
+# and cylinder as Allrun computes them, to the last bit: tankMesh.py rounds
+# R/cell to its cell counts, and 0.7 R/cell = 3.5 is a tie)
+for m in "0.016 0.009 0.004 2.80" "0.008 0.0125 0.002 7.98"; do
+    read -r cell rh d lo <<< "$m"
+    read -r R H < <(/usr/bin/python3 -c "import math; R, H = 0.5 * 0.2 * 0.4, 0.4 * 0.4
+print(R, H - (R - $rh) / math.tan(math.radians(45)))")
+    "$top"/bin/tankMesh.py system/blockMeshDict "$R" "$H" 45 "$rh" 0.02 "$cell" patch > /dev/null \
+        && blockMesh > log.blockMesh.$cell 2>&1 && out=$("$top"/bin/tankHoleCells.py "$d" "$rh" 0.02 2>&1)
+    if [ $? = 0 ] && ! echo "$out" | grep -q warning && echo "$out" | grep -q " $lo-"; then
+        echo "PASS no warning for cell $cell, hole radius $rh m, particles of $d m: ${out#tankHoleCells.py: }"
+    else
+        echo "FAIL cell $cell, hole radius $rh m, particles of $d m: expected no warning, smallest $lo particle volumes: $out"
+        fails=$((fails + 1))
+    fi
+done
 [ $fails = 0 ]
