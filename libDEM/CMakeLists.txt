@@ -23,7 +23,8 @@ file(GLOB_RECURSE LIBDEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/s
 add_library(dem STATIC ${LIBDEM_SOURCES})
 add_library(libDEM::dem ALIAS dem)
 # the vectorised contact lanes need GCC to if-convert floating-point selects (see the file's head)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/dry_contact_lanes.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/dry_contact_lanes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/liquid_bridge_lanes.cpp
+                            PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 target_include_directories(dem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -67,6 +67,7 @@ struct Case {
     std::vector<double> staticRates, dischargeRates;        // particle-steps per wall second
     std::vector<double> staticCpuRates, dischargeCpuRates;  // ... per CPU second
     long bridges = 0, wallBridges = 0;
+    long buildsStatic = 0, buildsDischarge = 0;  // neighbour-list builds in the timed phases
 };
 
 // Builds the scene, packs and settles it on the closed gate.
@@ -175,9 +176,12 @@ int main(int argc, char** argv) {
         std::printf("settled %s w=%.2f: %zu particles, %ld steps\n", c.model.c_str(), c.w, c.sys->size(), c.sys->stepCount());
         std::fflush(stdout);
     }
+    for (Case& c : cases) c.buildsStatic = c.sys->neighbourBuilds();
     for (int r = 0; r < repeats; ++r)
         for (Case& c : cases) timedChunk(*c.sys, staticSteps, c.staticRates, c.staticCpuRates);
     for (Case& c : cases) {
+        c.buildsStatic = c.sys->neighbourBuilds() - c.buildsStatic;
+        c.buildsDischarge = c.sys->neighbourBuilds();
         const WetDiagnostics wd = c.sys->wetDiagnostics();
         c.bridges = wd.bridges;
         c.wallBridges = wd.wallBridges;
@@ -186,6 +190,7 @@ int main(int argc, char** argv) {
     const long chunk = static_cast<long>(discharge / repeats / cases.front().sys->dt());
     for (int r = 0; r < repeats; ++r)
         for (Case& c : cases) timedChunk(*c.sys, chunk, c.dischargeRates, c.dischargeCpuRates);
+    for (Case& c : cases) c.buildsDischarge = c.sys->neighbourBuilds() - c.buildsDischarge;
     double dry[4] = {0, 0, 0, 0};
     for (const Case& c : cases)
         if (c.model == "dry") {
@@ -204,9 +209,9 @@ int main(int argc, char** argv) {
         const double err = c.total0 > 0 ? std::abs(c.sys->liquidBalance().total() - c.total0) / c.total0 : 0.0;
         std::printf("RESULT wet_hopper N=%ld threads=%d model=%s w=%.2f static=%.4e (dry/this %.2f) discharge=%.4e "
                     "(dry/this %.2f) cpu: static=%.4e (dry/this %.2f) discharge=%.4e (dry/this %.2f) bridges=%ld "
-                    "wall_bridges=%ld liquid_balance_err=%.1e\n",
+                    "wall_bridges=%ld liquid_balance_err=%.1e builds: static=%ld discharge=%ld\n",
                     n, threads, c.model.c_str(), c.w, r[0], ratio(0), r[1], ratio(1), r[2], ratio(2), r[3], ratio(3),
-                    c.bridges, c.wallBridges, err);
+                    c.bridges, c.wallBridges, err, c.buildsStatic, c.buildsDischarge);
         if (!save.empty()) {
             char name[64];
             std::snprintf(name, sizeof name, "_%s_%.2f.ck", c.model.c_str(), c.w);

@@ -44,6 +44,11 @@ template <class Law>
 constexpr bool kWetLanes = Law::Adhesion::enabled && std::is_same_v<typename Law::Rolling, RollingNone> &&
                            std::is_same_v<typename Law::Tangential, TangentialHertzMindlin>;
 
+// The liquid-bridge slot on those lanes: the bridges of a batch of one pair of materials get their
+// force in one more lane pass (liquidBridgeLanes), touching or beyond contact.
+template <class Law>
+constexpr bool kBridgeLanes = kWetLanes<Law> && std::is_same_v<typename Law::Adhesion, AdhesionLiquidBridge>;
+
 // Shared by the pair loop's touching and bridged branches.
 // The relative motion at the contact point and the pair's per-particle data; returns the lever
 // arms c_i, c_j from the centres to the contact point (the torque needs them).
@@ -111,6 +116,9 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     std::uint8_t* act = s.active.data();
     PairBatch b;
     [[maybe_unused]] DryLanes L;
+    [[maybe_unused]] BridgeLanes B;  // liquid bridges: the lanes' bridges
+    [[maybe_unused]] const WetRuntime* W = nullptr;
+    if constexpr (kBridgeLanes<Law>) W = s.wet ? &s.wet->rt : nullptr;
     Index row = -1;  // row whose F[i], T[i] sums are open
     Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
     long ncl = 0;
@@ -215,7 +223,14 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             int pairType[kBatch];
             const int type0 = n > 0 ? HP[b.i[0]].mat * nMat + HP[b.j[0]].mat : 0;
             bool uniform = true;
+            [[maybe_unused]] bool oneType = true;    // wet: one pair of materials (mu aside)
             [[maybe_unused]] double laneMu[kBatch];  // wet: the slot's sliding friction per lane
+            // wet without the lubrication model: every lane's friction is the pair's mu
+            [[maybe_unused]] bool slotFriction = true;
+            if constexpr (kBridgeLanes<Law>) {
+                slotFriction = W && W->lubrication;
+            }
+            [[maybe_unused]] int nBridged = 0;
             for (int m = 0; m < n; ++m) {
                 const HotParticle& hi = HP[b.i[m]];
                 const HotParticle& hj = HP[b.j[m]];
@@ -236,6 +251,17 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 L.h2[m] = h[2];
                 pairType[m] = hi.mat * nMat + hj.mat;
                 uniform &= pairType[m] == type0;
+                if constexpr (kBridgeLanes<Law>) {
+                    // the lane's bridge (volume > 0; 0: none) for the bridge lanes
+                    B.vol[m] = h[HA];
+                    B.sc[m] = h[HA + 3];
+                    B.fc0[m] = h[HA + 4];
+                    nBridged += h[HA] > 0.0;
+                    if (!slotFriction) {
+                        laneMu[m] = C[pairType[m]].mu;
+                        continue;
+                    }
+                }
                 if constexpr (A::enabled) {
                     // the slot's sliding friction (wet-friction lubrication model): a batch whose
                     // lanes all have the pair's mu keeps the uniform coefficients
@@ -250,6 +276,13 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     uniform &= laneMu[m] == c.mu;
                 }
             }
+            if constexpr (A::enabled) oneType = uniform;
+            if constexpr (A::enabled) {
+                if (!uniform) {
+                    oneType = true;
+                    for (int m = 0; m < n; ++m) oneType &= pairType[m] == type0;
+                }
+            }
             if (uniform) {
                 dryContactLanesUniform<NL::kind>(b, L, n, dt, C[type0]);
             } else {
@@ -258,11 +291,35 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     for (int m = 0; m < n; ++m) L.mu[m] = laneMu[m];
                 dryContactLanes<NL::kind>(b, L, n, dt);
             }
+            // the bridges in lanes when the batch has one pair of materials, else by the slot
+            [[maybe_unused]] bool bridgeLanes = false;
+            if constexpr (kBridgeLanes<Law>) {
+                bridgeLanes = oneType && W && nBridged > 0;
+                if (bridgeLanes)
+                    liquidBridgeLanes(b, L, B, n, W->pair[type0], W->cosTheta[type0], W->contactViscous[type0]);
+            }
             for (int m = 0; m < n; ++m) {
                 const Index i = b.i[m], j = b.j[m], k = b.k[m];
                 if (i != row) {
                     flushRow();
                     row = i;
+                }
+                if constexpr (kBridgeLanes<Law>) {
+                    if (bridgeLanes && !(b.delta[m] > 0.0)) {  // beyond contact (or d rounded up)
+                        const int q = m;
+                        if (!(B.vol[q] > 0.0)) {  // no bridge: apply() does not keep it
+                            releasePair<H>(act, hist, k);
+                            continue;
+                        }
+                        act[k] = 1;
+                        if (pairEv && -b.delta[m] >= B.sc[q]) pairEv->push_back(k);  // pending(): rupture
+                        const Vec3 fc(B.fx[q], B.fy[q], B.fz[q]);
+                        Fi += fc;
+                        F[j] -= fc;
+                        Ti += Vec3(0.0 - B.qix[q], 0.0 - B.qiy[q], 0.0 - B.qiz[q]);
+                        T[j] -= Vec3(0.0 + B.qjx[q], 0.0 + B.qjy[q], 0.0 + B.qjz[q]);
+                        continue;
+                    }
                 }
                 if constexpr (A::enabled) {
                     if (!(b.delta[m] > 0.0)) {  // a bridge beyond contact (or d rounded up to R_i + R_j)
@@ -279,6 +336,19 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 h[1] = L.h1[m];
                 h[2] = L.h2[m];
                 act[k] = 1;
+                if constexpr (kBridgeLanes<Law>) {
+                    if (bridgeLanes && B.vol[m] > 0.0) {  // a touching bridge: dry lane + bridge lane
+                        const int q = m;
+                        Fi += Vec3(L.fx[m] + B.fx[q], L.fy[m] + B.fy[q], L.fz[m] + B.fz[q]);
+                        F[j] -= Vec3(L.fx[m] + B.fx[q], L.fy[m] + B.fy[q], L.fz[m] + B.fz[q]);
+                        Ti += Vec3(L.tix[m] - B.qix[q], L.tiy[m] - B.qiy[q], L.tiz[m] - B.qiz[q]);
+                        T[j] -= Vec3(L.tjx[m] + B.qjx[q], L.tjy[m] + B.qjy[q], L.tjz[m] + B.qjz[q]);
+                        if (pairEv && -b.delta[m] >= B.sc[q]) pairEv->push_back(k);  // pending() (gap < 0: never)
+                        ++ncl;
+                        mr = std::max(mr, L.ratio[m]);
+                        continue;
+                    }
+                }
                 if constexpr (A::enabled) {
                     Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
                     Vec3 ti(L.tix[m], L.tiy[m], L.tiz[m]), tj(L.tjx[m], L.tjy[m], L.tjz[m]);
@@ -374,10 +444,11 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             // branch-free append (touching or not is a coin flip in a dense bed: the branch was
             // mispredicted often); a pair is kept when touching and not both fixed
             const bool touch = d2 < rs * rs;
-            // wet: a listed pair with a bridge interacts without contact (only an active pair can
-            // hold one: the history is read for those only)
+            // wet: a listed pair with a bridge interacts without contact; only an active pair can
+            // hold one, so every active pair is kept and the batch releases those without (the
+            // history is not read here: its load would stall this pass's chain of appends)
             bool keep = touch;
-            if constexpr (A::enabled) keep = touch || (act[k] && hist[static_cast<std::size_t>(k) * H + HA] > 0.0);
+            if constexpr (A::enabled) keep = touch | (act[k] != 0);
             const int m = b.n;
             b.dx[m] = dx.x();
             b.dy[m] = dx.y();

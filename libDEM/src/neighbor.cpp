@@ -314,8 +314,11 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                                 const double rt = Ri + CR[m];
                                 const double rc = rt + rowRange[CMAT[m]];
                                 const double d2 = (xi - CX[m]).squaredNorm();
-                                bool take = (CID[m] > idi) & (d2 < rt * rt);
-                                if (!take && bb != be && CID[m] > idi && d2 < rc * rc) take = std::find(bb, be, CID[m]) != be;
+                                const bool later = CID[m] > idi;
+                                bool take = later & (d2 < rt * rt);
+                                // within the reach but not the contact + skin: taken if bridged; one
+                                // branch on the rare case (the id test alone is a coin flip)
+                                if (later & !take & (d2 < rc * rc) & (bb != be)) take = std::find(bb, be, CID[m]) != be;
                                 o[n] = cellOrder[m];
                                 oid[n] = CID[m];
                                 n += take;

@@ -30,6 +30,17 @@ struct DryLanes {
     alignas(64) double ratio[kBatch];                             // overlap ratio delta / min(R_i, R_j)
 };
 
+// The liquid bridges of a batch's lanes (adhesion history: volume > 0, else no bridge), touching
+// or beyond contact: liquidBridgeLanes (liquid_bridge_lanes.cpp) gives each its bridge's force
+// and torque arms.
+struct BridgeLanes {
+    alignas(64) double vol[kBatch], sc[kBatch], fc0[kBatch];  // history: volume, s_c, capillary force at contact
+    alignas(64) double R[kBatch], cap[kBatch], lg[kBatch];    // effective radius, capillary force, ln(R*/h_eff)
+    // out: the bridge's force on i (fn n + ft) and c_i (n x ft), c_j (n x ft); 0 without a bridge
+    alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch];
+    alignas(64) double qix[kBatch], qiy[kBatch], qiz[kBatch], qjx[kBatch], qjy[kBatch], qjz[kBatch];
+};
+
 // The pair coefficients a lane reads: k_n is 4/3 E* (Hertz) or the linear k_n, k_t is 8 G* (Hertz,
 // times a in the lane) or the linear k_t.
 template <NormalKind K>
@@ -64,5 +75,16 @@ void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt);
 // scene): the coefficients are c's, not gathered per lane; the same bits as dryContactLanes.
 template <NormalKind K>
 void dryContactLanesUniform(const PairBatch& b, DryLanes& L, int n, double dt, const PairCoeffs& c);
+
+namespace bridge {
+struct WetContactParams;
+struct ContactViscous;
+}  // namespace bridge
+
+// The force of the bridges in lanes 0..n-1 of batch b (pass 2 done, the dry lanes' velocities and
+// radii gathered), every lane of one pair of materials: wet_slot_force's expressions lane by lane
+// (liquid_bridge_lanes.cpp), the same bits.
+void liquidBridgeLanes(const PairBatch& b, const DryLanes& L, BridgeLanes& B, int n, const bridge::WetContactParams& p,
+                       double cosTheta, const bridge::ContactViscous& cv);
 
 }  // namespace dem

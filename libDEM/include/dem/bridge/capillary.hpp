@@ -149,6 +149,15 @@ double capillary_force(const CapillaryParams& p, double R, double gap, double vo
 // adhesion slot; for gap >= s_c its result is undefined (not zero).
 double capillary_force_within_range(const CapillaryParams& p, double R, double gap, double volume);
 
+// Willett et al. (2000) eq. (12)-(13) for a live bridge at gap s >= 0 (no rupture test):
+//   F = 2 pi R sigma cos(theta) / (1 + 2.1 S + 10 S^2),  S = (s/2) / sqrt(V/R).
+// Inline and branch-free: the contact loop evaluates it lane by lane (liquid_bridge_lanes.cpp).
+inline double willett_closed_form(double R, double s, double volume, double sigma, double cos_theta)
+{
+    const double S = 0.5 * s / std::sqrt(volume / R);
+    return 2.0 * pi * R * sigma * cos_theta / (1.0 + 2.1 * S + 10.0 * S * S);
+}
+
 // capillary_force_within_range with cos(theta) supplied by the caller (the contact loop keeps it
 // per material pair instead of calling cos per bridge and step); the same expressions, so the
 // same bits. Inline for the closed forms; other models go through capillary_force.
@@ -162,13 +171,11 @@ inline double capillary_force_within_range(const CapillaryParams& p, double cos_
         case CapillaryModel::Toroidal:
             if (p.table && rupture_gap > 0.0) return p.table->force_within_range(R, gap, volume, p.surface_tension, rupture_gap);
             return capillary_force_within_range(p, R, gap, volume);
-        case CapillaryModel::Willett: {
-            // Willett et al. (2000) eq. (12)-(13); at contact (s = 0: S = 0, denominator exactly 1)
-            // the same bits without the square root and the divisions
+        case CapillaryModel::Willett:
+            // at contact (s = 0: S = 0, denominator exactly 1) the same bits without the square
+            // root and the divisions
             if (s == 0.0) return 2.0 * pi * R * p.surface_tension * cos_theta;
-            const double S = 0.5 * s / std::sqrt(volume / R);
-            return 2.0 * pi * R * p.surface_tension * cos_theta / (1.0 + 2.1 * S + 10.0 * S * S);
-        }
+            return willett_closed_form(R, s, volume, p.surface_tension, cos_theta);
         case CapillaryModel::Rabinovich: {
             // Rabinovich et al. (2005) eq. (19)-(20), as rabinovich_force
             const double dsp = 0.5 * (std::sqrt(s * s + 2.0 * volume / (pi * R)) - s);

@@ -41,12 +41,17 @@ inline double viscous_normal_coefficient(double Rstar, double gap, double eta, d
     return 6.0 * pi * eta * Rstar * Rstar / h;
 }
 
-// c_t = 6 pi eta R* max(0, 8/15 ln(R*/h_eff) + 0.9588)  [N s/m]
+// c_t = 6 pi eta R* max(0, 8/15 ln(R*/h_eff) + 0.9588)  [N s/m], from ln(R*/h_eff) (the contact
+// loop takes the logarithms of a batch first, then the rest lane by lane)
+inline double viscous_tangential_coefficient_of_log(double Rstar, double log_ratio, double eta)
+{
+    const double bracket = (8.0 / 15.0) * log_ratio + 0.9588;
+    return 6.0 * pi * eta * Rstar * std::max(0.0, bracket);
+}
 inline double viscous_tangential_coefficient(double Rstar, double gap, double eta, double h_min)
 {
     const double h = std::max(gap, h_min);
-    const double bracket = (8.0 / 15.0) * std::log(Rstar / h) + 0.9588;
-    return 6.0 * pi * eta * Rstar * std::max(0.0, bracket);
+    return viscous_tangential_coefficient_of_log(Rstar, std::log(Rstar / h), eta);
 }
 
 // Viscous force on particle i (see the sign convention above).
