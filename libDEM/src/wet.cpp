@@ -334,8 +334,9 @@ void wetDetachRemoved(System::State& s) {
         for (std::size_t i = 0; i < s.listN; ++i)
             for (Index k = s.start[i]; k < s.start[i + 1]; ++k) {
                 const Index j = s.nbr[k];
+                if (!(gone[i] || gone[j])) continue;  // (before the history: most pairs stay)
                 double* h = &s.hist[static_cast<std::size_t>(k) * H + off];
-                if (!(h[0] > 0.0) || !(gone[i] || gone[j])) continue;
+                if (!(h[0] > 0.0)) continue;
                 const bridge::LiquidTransfer t = bridge::rupture_bridge(w.split, L[i], L[j], bridge::unpack(h));
                 L[i] = t.film_i;
                 L[j] = t.film_j;
