@@ -9,7 +9,7 @@
 //
 //   bench_wet_hopper [-n 4000] [-threads 1] [-settle 0.25] [-static 600] [-discharge 0.09]
 //                    [-repeats 3] [-models dry,wetOff,willett,toroidal,rabinovich] [-w 0.1,0.3]
-//                    [-save PREFIX]
+//                    [-save PREFIX] [-rebuild relative|absolute]
 //
 // Models: dry (adhesion none), wetOff (the liquid-bridge law with no liquid: the wet slot
 // compiled in and switched off; its results equal dry's bitwise, test
@@ -71,11 +71,14 @@ struct Case {
 };
 
 // Builds the scene, packs and settles it on the closed gate.
+bool relativeRebuild = true;  // -rebuild absolute: SystemConfig::relativeRebuild off
+
 void build(Case& c, long n, int threads, double settle) {
     const double E = 2.7e6, d = 2e-3;
     SystemConfig cfg;
     cfg.threads = threads;
     cfg.skin = 0.4e-3;
+    cfg.relativeRebuild = relativeRebuild;
     cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);
     cfg.log = [](const std::string&) {};
     if (c.model != "dry") {
@@ -145,13 +148,21 @@ int main(int argc, char** argv) {
         else if (k == "-discharge") discharge = std::atof(argv[a + 1]);
         else if (k == "-repeats") repeats = std::atoi(argv[a + 1]);
         else if (k == "-save") save = argv[a + 1];
+        else if (k == "-rebuild") {
+            const std::string v = argv[a + 1];
+            if (v != "relative" && v != "absolute") {
+                std::fprintf(stderr, "-rebuild %s: valid: relative absolute\n", v.c_str());
+                return 1;
+            }
+            relativeRebuild = v == "relative";
+        }
         else if (k == "-models") models = split(argv[a + 1]);
         else if (k == "-w") {
             ws.clear();
             for (const std::string& s : split(argv[a + 1])) ws.push_back(std::atof(s.c_str()));
         } else {
             std::fprintf(stderr,
-                         "unknown option %s; valid: -n -threads -settle -static -discharge -repeats -models -w -save\n",
+                         "unknown option %s; valid: -n -threads -settle -static -discharge -repeats -models -w -save -rebuild\n",
                          k.c_str());
             return 2;
         }

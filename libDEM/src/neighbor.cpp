@@ -393,6 +393,30 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
         // candidates are queried up to the skin: the wall slack of listStillValid is the
         // clearance up to the skin (non-candidates are >= 1.5 skin away, see `full`)
         const double candRange = full ? candSkin : s.skin;
+        // Liquid bridges to walls: a particle needs the wall reach only while it holds a wall
+        // bridge, and one forms at contact. So a particle that held none in the old list is near
+        // only if it may touch before the next build (reach 0, as dry), and its cache covers what a
+        // bridge formed meanwhile can stretch to: its travel and the walls', under half the skin
+        // (a point farther away holds no bridge of it). Without an old list (first build,
+        // checkpoint restore) every particle takes the full reach.
+        std::vector<double> nearReach(N), cacheReach(N);
+        const bool wallBridgedOnly = s.kernel->adhesionEnabled && H > s.kernel->adhesionOffset && !oldNearPos.empty();
+        for (std::size_t i = 0; i < N; ++i) {
+            const double reach = s.wallRange[p.material[i]];
+            nearReach[i] = cacheReach[i] = reach;
+            if (!wallBridgedOnly || !(reach > 0.0)) continue;
+            bool bridged = false;
+            const Index oi = prev[i];
+            if (oi >= 0 && oldNearPos[oi] >= 0) {
+                const std::size_t oq = static_cast<std::size_t>(oldNearPos[oi]);
+                for (int m = 0; m < oldWallCount[oq]; ++m)
+                    bridged |= oldWallHist[(oq * MW + m) * H + s.kernel->adhesionOffset] > 0.0;
+            }
+            if (!bridged) {
+                nearReach[i] = 0.0;
+                cacheReach[i] = std::min(reach, nearSkin);
+            }
+        }
 #pragma omp parallel num_threads(nt)
         {
             std::vector<WallContactPoint>& buf = s.qBuf[omp_get_thread_num()];
@@ -400,7 +424,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
             for (std::size_t i = 0; i < N; ++i) {
                 if (!cand[i]) continue;
                 buf.clear();
-                const double reach = s.wallRange[p.material[i]];
+                const double reach = nearReach[i];
                 s.walls.query(X[i], p.radius[i], candRange + reach, buf);
                 if (full) cand[i] = !buf.empty();
                 for (const WallContactPoint& pt : buf) {
@@ -437,7 +461,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                 for (std::size_t q = 0; q < nn; ++q) {
                     const Index i = s.wallNear[q];
                     const std::size_t before = mine.size();
-                    const double reach = p.radius[i] + s.wallRange[p.material[i]] + nearSkin * 1.01;
+                    const double reach = p.radius[i] + cacheReach[i] + nearSkin * 1.01;
                     s.walls.gatherNear(X[i], reach, mine);
                     count[q + 1] = static_cast<Index>(mine.size() - before);
                 }
