@@ -81,7 +81,7 @@ namespace {
 constexpr char kMagic[8] = {'L', 'I', 'B', 'D', 'E', 'M', 'C', 'K'};
 // 1: original; 2: Particles::liquid; 3: OutletRecord::liquid and the wet block (reach, left
 // liquid, counters). Versions 1 and 2 are still read (liquid 0 when absent).
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;  // 4: State::wallReachTaken (liquid bridges)
 // OutletRecord before version 3
 struct OutletRecordV2 {
     double time;
@@ -165,6 +165,7 @@ void System::writeCheckpoint(const std::string& path) const {
         w.put<std::uint64_t>(s.wet->detached);
         w.put<std::int64_t>(s.wet->formations);
         w.put<std::int64_t>(s.wet->ruptures);
+        w.vec(s.wallReachTaken);
     }
     // particle-particle histories by global ids
     std::vector<ContactRecord> cs = contacts();
@@ -265,6 +266,8 @@ void System::readCheckpoint(const std::string& path) {
         s.wet->detached = detached;
         s.wet->formations = formations;
         s.wet->ruptures = ruptures;
+        s.wallReachTaken.clear();  // version 3: every particle takes the wall reach
+        if (version >= 4) r.vec(s.wallReachTaken);
     }
     const double wallDisp = s.wallDisp;
     buildNeighbourListImpl(s, true);

@@ -398,25 +398,34 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
         // only if it may touch before the next build (reach 0, as dry), and its cache covers what a
         // bridge formed meanwhile can stretch to: its travel and the walls', under half the skin
         // (a point farther away holds no bridge of it). Without an old list (first build,
-        // checkpoint restore) every particle takes the full reach.
+        // build) every particle takes the full reach; a checkpoint restore takes what the build it
+        // repeats took (State::wallReachTaken, checkpointed; older checkpoints: the full reach).
         std::vector<double> nearReach(N), cacheReach(N);
-        const bool wallBridgedOnly = s.kernel->adhesionEnabled && H > s.kernel->adhesionOffset && !oldNearPos.empty();
+        const bool bridgeState = s.kernel->adhesionEnabled && H > s.kernel->adhesionOffset;
+        const bool wallBridgedOnly = bridgeState && (restoring ? !s.wallReachTaken.empty() : !oldNearPos.empty());
+        std::vector<std::uint8_t> taken(N, 1);
         for (std::size_t i = 0; i < N; ++i) {
             const double reach = s.wallRange[p.material[i]];
             nearReach[i] = cacheReach[i] = reach;
-            if (!wallBridgedOnly || !(reach > 0.0)) continue;
+            if (!wallBridgedOnly) continue;
             bool bridged = false;
-            const Index oi = prev[i];
-            if (oi >= 0 && oldNearPos[oi] >= 0) {
-                const std::size_t oq = static_cast<std::size_t>(oldNearPos[oi]);
-                for (int m = 0; m < oldWallCount[oq]; ++m)
-                    bridged |= oldWallHist[(oq * MW + m) * H + s.kernel->adhesionOffset] > 0.0;
+            if (restoring) {
+                bridged = i < s.wallReachTaken.size() && s.wallReachTaken[i];
+            } else {
+                const Index oi = prev[i];
+                if (oi >= 0 && oldNearPos[oi] >= 0) {
+                    const std::size_t oq = static_cast<std::size_t>(oldNearPos[oi]);
+                    for (int m = 0; m < oldWallCount[oq]; ++m)
+                        bridged |= oldWallHist[(oq * MW + m) * H + s.kernel->adhesionOffset] > 0.0;
+                }
             }
             if (!bridged) {
+                taken[i] = 0;
                 nearReach[i] = 0.0;
                 cacheReach[i] = std::min(reach, nearSkin);
             }
         }
+        s.wallReachTaken.swap(taken);
 #pragma omp parallel num_threads(nt)
         {
             std::vector<WallContactPoint>& buf = s.qBuf[omp_get_thread_num()];

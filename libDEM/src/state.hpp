@@ -106,6 +106,10 @@ struct System::State {
     // per particle: how far it may move before it could reach a wall the build did not see
     // (half the skin near a wall, the skin or the clearance elsewhere)
     std::vector<double> wallSlack;
+    // per particle at the last list build: 1 if it took the wall reach of liquid bridges (it held a
+    // wall bridge, or no old list), 0 if not (neighbor.cpp, step 6); checkpointed, so that the
+    // restored build takes the same near set and slack
+    std::vector<std::uint8_t> wallReachTaken;
     long buildsAvoided = 0;                       // steps past half the skin without a build
     std::vector<Vec3> blockLo, blockHi;           // scratch of listStillValid
     std::vector<std::array<int, 3>> fastCells;    // cells of the fast particles
