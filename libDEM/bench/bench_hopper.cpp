@@ -6,6 +6,7 @@
 //
 //   bench_hopper [-n 20000] [-E 2.7e6] [-threads 1] [-settle 0.6] [-discharge 0.5] [-stl hopper.stl]
 //                [-vtk dir] [-static steps] [-skin m] [-save settled.chk] [-load settled.chk] [-final end.chk]
+//                [-settleSpeed m/s]
 #include "dem/system.hpp"
 #include "dem/walls/triangle_mesh.hpp"
 
@@ -48,6 +49,9 @@ double cpuNow() {
 int main(int argc, char** argv) {
     long n = 20000;
     double E = 2.7e6, settle = 0.6, discharge = 0.5, skin = 0.4e-3;
+    // settled: after -settle, settle on until the particles' rms speed is below this (0: off;
+    // at most 4 times -settle more): a taller bed (larger N) takes longer to come to rest
+    double settleSpeed = 0;
     int threads = 1;
     std::string stl, vtk, save, load, final;
     long staticSteps = 2000;
@@ -66,9 +70,10 @@ int main(int argc, char** argv) {
         else if (k == "-load") load = argv[a + 1];  // start from a settled checkpoint
         else if (k == "-final") final = argv[a + 1];  // checkpoint at the end (bitwise comparisons of builds)
         else if (k == "-static") staticSteps = std::atol(argv[a + 1]);
+        else if (k == "-settleSpeed") settleSpeed = std::atof(argv[a + 1]);
         else if (k == "-rebuild") relative = std::string(argv[a + 1]) != "absolute";  // relative | absolute
         else {
-            std::fprintf(stderr, "unknown option %s; valid: -n -E -threads -settle -discharge -static -stl -vtk -skin -save -load -final -rebuild\n", k.c_str());
+            std::fprintf(stderr, "unknown option %s; valid: -n -E -threads -settle -discharge -static -stl -vtk -skin -save -load -final -rebuild -settleSpeed\n", k.c_str());
             return 2;
         }
     }
@@ -129,6 +134,17 @@ int main(int argc, char** argv) {
     while (stepsDone < settleSteps) {
         sys.step(500);
         stepsDone += 500;
+    }
+    if (settleSpeed > 0) {
+        // rms speed from the translational kinetic energy (one size, one material)
+        const double mp = 7400 * M_PI / 6 * d * d * d;
+        const auto rms = [&] { return std::sqrt(2 * sys.diagnostics().kineticTranslational / (mp * double(sys.size()))); };
+        const long most = stepsDone + 4 * static_cast<long>(settle / sys.dt());
+        while (rms() > settleSpeed && stepsDone < most) {
+            sys.step(500);
+            stepsDone += 500;
+        }
+        std::printf("settle: rms speed %.3e m/s (asked below %.3e m/s)\n", rms(), settleSpeed);
     }
     const double tSettle = now() - t0;
     Diagnostics dg = sys.diagnostics();

@@ -12,7 +12,9 @@ usage: compare_liggghts.py --bench build/libDEM/bench_hopper [--n 20000 80000] [
                            [--threads 1 2] [--repeat 3] [--settle 0.4] [--static 2000] [--discharge 0.4]
                            [--libdem-only]
 --libdem-only runs libDEM alone (the scaling of its cost per particle-step with N, e.g.
---n 10000 20000 40000 80000 160000) and prints each N's cost relative to the first N's.
+--n 10000 20000 40000 80000 160000) and prints each N's cost relative to the first N's;
+with --settle-speed 2e-3 every N's bed settles to the same rms speed before the static phase
+(0.3 s settles 20,000 to 2e-3 m/s, but leaves 80,000 at 0.05 m/s: 171 builds in its 2000 steps).
 """
 import argparse, math, os, re, statistics, subprocess, sys, tempfile
 
@@ -32,6 +34,8 @@ def run(cmd, cwd, env=None):
 def libdem(a, n, E, threads, work):
     cmd = [a.bench, "-n", str(n), "-E", str(E), "-threads", str(threads), "-settle", str(a.settle),
            "-static", str(a.static), "-discharge", str(a.discharge), "-skin", str(a.skin)]
+    if a.settle_speed > 0:
+        cmd += ["-settleSpeed", str(a.settle_speed)]
     out, rss = run(cmd, work)
     m = re.search(r"RESULT libdem .* static=(\S+) discharge=(\S+) flow=(\S+)", out)
     c = re.search(r"static_cpu=(\S+) discharge_cpu=(\S+)", out)
@@ -76,8 +80,13 @@ def main():
     ap.add_argument("--discharge", type=float, default=0.4)
     ap.add_argument("--skin", type=float, default=0.4e-3)
     ap.add_argument("--libdem-only", action="store_true", help="run libDEM alone (scaling with N)")
+    ap.add_argument("--settle-speed", type=float, default=0.0,
+                    help="--libdem-only: after --settle, settle on until the rms speed is below this [m/s] "
+                         "(a taller bed takes longer: the static phase is then a settled bed at every N)")
     a = ap.parse_args()
     a.bench = os.path.abspath(a.bench)
+    if a.settle_speed > 0 and not a.libdem_only:
+        sys.exit("--settle-speed is for --libdem-only (LIGGGHTS' input settles a fixed number of steps)")
     beverloo = 0.58 * 0.6 * 7400 * math.sqrt(9.81) * (0.016 - 1.5 * 0.002) ** 2.5
     print("%7s %8s %3s | %-22s | %-22s | %-13s | %-17s | %s" % ("N", "E", "thr", "static (libDEM/LIG)", "discharge (libDEM/LIG)",
           "ratio st/dis", "bytes/particle", "flow kg/s libDEM LIG (Beverloo %.3f)" % beverloo))
