@@ -10,11 +10,8 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 c="$work/tankFeeding"
-mkdir -p "$c"
-src="$top/tutorials/tankFeeding"
-cp -r "$src"/Allrun "$src"/Allclean "$src"/caseParameters "$src"/validate "$src"/flowAnalysis.py \
-      "$src"/mainLineFunctions "$src"/mainLineAnalysis.py "$src"/0.orig "$src"/constant "$src"/system "$c"/
-rm -f "$c"/constant/demProperties "$c"/constant/caseSummary "$c"/constant/couplingProperties
+. "$top/tests/tankFeedingCase.lib"
+tankFeedingCase "$c"
 cd "$c" || exit 1
 export WETDEMFOAM_DIR="$top"
 ./Allrun -test geometry=mainLine > Allrun.out 2>&1

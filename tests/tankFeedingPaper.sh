@@ -8,11 +8,8 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 c="$work/tankFeeding"
-mkdir -p "$c"
-src="$top/tutorials/tankFeeding"
-cp -r "$src"/Allrun "$src"/Allclean "$src"/caseParameters "$src"/validate "$src"/flowAnalysis.py \
-      "$src"/0.orig "$src"/constant "$src"/system "$c"/
-rm -f "$c"/constant/demProperties "$c"/constant/caseSummary
+. "$top/tests/tankFeedingCase.lib"
+tankFeedingCase "$c"
 cd "$c" || exit 1
 export WETDEMFOAM_DIR="$top"
 ./Allrun -test variant=paper waterContent=0.2 particles=3000 endTime=0.8 > Allrun.out 2>&1

@@ -21,11 +21,8 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 [ -n "$KEEP" ] || trap 'rm -rf "$work"' EXIT
 c="$work/tankFeeding"
-mkdir -p "$c"
-src="$top/tutorials/tankFeeding"
-cp -r "$src"/Allrun "$src"/Allclean "$src"/caseParameters "$src"/validate "$src"/flowAnalysis.py \
-      "$src"/0.orig "$src"/constant "$src"/system "$c"/
-rm -f "$c"/constant/demProperties "$c"/constant/caseSummary
+. "$top/tests/tankFeedingCase.lib"
+tankFeedingCase "$c"
 cd "$c" || exit 1
 export WETDEMFOAM_DIR="$top"
 # validate's steady-stage check needs 10 % discharged: not reached by 0.7 s
