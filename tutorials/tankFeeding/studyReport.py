@@ -110,15 +110,23 @@ def verdict(ok):
     return "**holds**" if ok else "**does not hold**"
 
 
-flowing = [r for r in rows if r["steady_rate"] > 0 and r.get("blockage_time", -1) < 0]
+# a run "flows" when it is not blocked and discharges (nearly) its whole bed; the others
+# (blocked, or flowing on intermittently) are named with their coefficient of variation
+flowing = [r for r in rows if r["steady_rate"] > 0 and r.get("blockage_time", -1) < 0 and r["final_fraction"] >= 0.95]
+others = [r for r in rows if r not in flowing]
 if flowing:
     ta = [r["t_acc"] for r in flowing if "t_acc" in r]
     cv = [r["cv"] for r in flowing]
     report += ["## Claims", "",
                "1. *Discharge starts with a short acceleration, then fluctuates about a constant rate.* "
-               "In %d of %d runs a steady stage was found: acceleration %.2f-%.2f s, coefficient of variation "
-               "%.3f-%.3f. %s." % (len(flowing), len(rows), min(ta) if ta else 0, max(ta) if ta else 0,
-                                    min(cv), max(cv), verdict(len(flowing) > 0))]
+               "In %d of %d runs the bed flows out (>= 95 %% discharged, no blockage) with a steady stage: "
+               "acceleration %.2f-%.2f s, coefficient of variation %.3f-%.3f. %s%s" % (
+                   len(flowing), len(rows), min(ta) if ta else 0, max(ta) if ta else 0, min(cv), max(cv),
+                   verdict(len(flowing) > 0),
+                   "." if not others else "; the others: %s." % ", ".join(
+                       "%s (%s, %.0f %% out, CV %.2f)" % (r["name"], "blocked" if r.get("blockage_time", -1) > 0
+                                                           else "intermittent", 100 * r["final_fraction"],
+                                                           r.get("cv", float("nan"))) for r in others))]
 pat = [r for r in rows if "pattern" in r]
 if pat:
     nf = sum(1 for r in pat if r["pattern"] == "funnel_flow")
@@ -136,9 +144,13 @@ def trend_text(d):
 
 if 0.001 in sizes:
     w, W = series(0.001, "W_window")
-    falls = len(W) > 2 and all(W[i + 1] <= W[i] * 1.03 for i in range(len(W) - 1))
-    report.append("3. *1 mm: the rate falls as water rises.* W/W_ref at 1 mm: %s. %s (monotonic within 3 %%)."
-                  % (trend_text(0.001), verdict(falls)))
+    rises = [i for i in range(len(W) - 1) if W[i + 1] > W[i] * (1 + NOISE)]
+    falls = len(W) > 2 and not rises
+    report.append("3. *1 mm: the rate falls as water rises.* W/W_ref at 1 mm: %s. %s (%s)."
+                  % (trend_text(0.001), verdict(falls),
+                     "monotonic within the %.0f %% noise" % (100 * NOISE) if falls else
+                     "; ".join("from %g %% to %g %% it rises by %.0f %%" % (100 * w[i], 100 * w[i + 1],
+                                                                          100 * (W[i + 1] / W[i] - 1)) for i in rises)))
 for d, wpeak in ((0.002, 0.15), (0.003, 0.20)):
     if d in sizes:
         w, W = series(d, "W_window")
@@ -151,8 +163,10 @@ for d, wpeak in ((0.002, 0.15), (0.003, 0.20)):
             report.append("4. *%g mm: the rate rises up to %g %% water, then falls.* W/W_ref: %s; maximum at %g %%. %s%s."
                           % (d * 1e3, wpeak * 100, trend_text(d), 100 * w[k],
                              verdict(resolved and abs(w[k] - wpeak) < 1e-9),
-                             "" if resolved else " (the maximum is less than %.0f %% above the ends: within the noise)"
-                             % (100 * NOISE)))
+                             "" if resolved else
+                             " (the maximum is at the lowest water content: the rate only falls)" if k == 0 else
+                             " (the maximum is at the highest water content: the rate only rises)" if not interior else
+                             " (the maximum is less than %.0f %% above the ends: within the noise)" % (100 * NOISE)))
 for ws, rising in (((0.10, 0.20), True), ((0.30, 0.40), False)):
     for wv in ws:
         pts = sorted((r["diameter"], r["W_fixed_hole"], r["W_over_ref"]) for r in wet if abs(r["waterContent"] - wv) < 1e-9)
