@@ -145,7 +145,7 @@ def trend_text(d):
 if 0.001 in sizes:
     w, W = series(0.001, "W_window")
     rises = [i for i in range(len(W) - 1) if W[i + 1] > W[i] * (1 + NOISE)]
-    falls = len(W) > 2 and not rises
+    falls = len(W) >= 2 and not rises
     report.append("3. *1 mm: the rate falls as water rises.* W/W_ref at 1 mm: %s. %s (%s)."
                   % (trend_text(0.001), verdict(falls),
                      "monotonic within the %.0f %% noise" % (100 * NOISE) if falls else
