@@ -11,7 +11,10 @@
 #include "pair_batch.hpp"
 #include "state.hpp"
 
+#include <immintrin.h>
 #include <omp.h>
+
+#include <cstddef>
 
 #include <algorithm>
 #include <cmath>
@@ -48,6 +51,84 @@ constexpr bool kWetLanes = Law::Adhesion::enabled && std::is_same_v<typename Law
 // force in one more lane pass (liquidBridgeLanes), touching or beyond contact.
 template <class Law>
 constexpr bool kBridgeLanes = kWetLanes<Law> && std::is_same_v<typename Law::Adhesion, AdhesionLiquidBridge>;
+
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+constexpr bool kRowLanes = true;
+constexpr Index kPrefetchLanes = 16;  // list pairs ahead
+// Pass 1 of one list row with AVX-512, 8 list pairs at a time: the partners' positions, radii
+// and inverse masses gathered from the packed array, the touch test in lanes, and the kept pairs
+// appended in list order with compress stores. Every value is the one the scalar loop computes
+// by the same operations (d^2 = (dx^2 + dy^2) + dz^2, no contraction), so the batch - and the
+// results - are bitwise the same. The scalar loop waited on the batch count of the previous pair
+// (its appends form one dependent chain) and stored ten values per listed pair, kept or not.
+template <bool Wet, int H, class Process>
+DEM_INLINE void rowLanes(PairBatch& b, const HotParticle* HP, const Index* nbr, std::uint8_t* act, double* hist,
+                         Index i, Index kb, Index ke, Index kEnd, const Vec3* F, const Vec3* T,
+                         Process& process) {
+    static_assert(sizeof(HotParticle) == 128, "the gathers index HotParticle in steps of 16 doubles");
+    const double* base = HP[0].x.data();
+    const HotParticle& hi = HP[i];
+    const __m512d xi = _mm512_set1_pd(hi.x.x()), yi = _mm512_set1_pd(hi.x.y()), zi = _mm512_set1_pd(hi.x.z());
+    const __m512d ri = _mm512_set1_pd(hi.r), mi = _mm512_set1_pd(hi.invM);
+    const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256i iv = _mm256_set1_epi32(i);
+    const __m512d zero = _mm512_setzero_pd();
+    constexpr int oR = offsetof(HotParticle, r) / 8, oM = offsetof(HotParticle, invM) / 8;
+    for (Index k = kb; k < ke; k += 8) {
+        if (b.n > kBatch - 8) process();
+        const int cnt = static_cast<int>(std::min<Index>(8, ke - k));
+        // the partners' line (x, r, invM) misses the caches: fetch those kPrefetchLanes pairs ahead
+        for (int q = 0; q < cnt; ++q)
+            if (k + q + kPrefetchLanes < kEnd) {
+                const Index jp = nbr[k + q + kPrefetchLanes];
+                __builtin_prefetch(&HP[jp]);
+                __builtin_prefetch(reinterpret_cast<const char*>(&HP[jp]) + 64);
+                __builtin_prefetch(&F[jp], 1);
+                __builtin_prefetch(&T[jp], 1);
+            }
+        const __mmask8 lm = static_cast<__mmask8>((1u << cnt) - 1u);
+        const __m256i jv = _mm256_maskz_loadu_epi32(lm, nbr + k);
+        const __m256i off = _mm256_slli_epi32(jv, 4);  // j * 16 doubles
+        const __m512d xj = _mm512_mask_i32gather_pd(zero, lm, off, base, 8);
+        const __m512d yj = _mm512_mask_i32gather_pd(zero, lm, off, base + 1, 8);
+        const __m512d zj = _mm512_mask_i32gather_pd(zero, lm, off, base + 2, 8);
+        const __m512d rj = _mm512_mask_i32gather_pd(zero, lm, off, base + oR, 8);
+        const __m512d mj = _mm512_mask_i32gather_pd(zero, lm, off, base + oM, 8);
+        const __m512d dx = _mm512_sub_pd(xi, xj), dy = _mm512_sub_pd(yi, yj), dz = _mm512_sub_pd(zi, zj);
+        const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+                                         _mm512_mul_pd(dz, dz));
+        const __m512d rs = _mm512_add_pd(ri, rj);
+        const __m512d ms = _mm512_add_pd(mi, mj);
+        const __mmask8 touch = _mm512_mask_cmp_pd_mask(lm, d2, _mm512_mul_pd(rs, rs), _CMP_LT_OQ);
+        const __m128i a8 = _mm_maskz_loadu_epi8(lm, act + k);
+        const __mmask8 am = static_cast<__mmask8>(_mm_test_epi8_mask(a8, a8));
+        const __mmask8 keepT = Wet ? static_cast<__mmask8>(touch | am) : touch;
+        const __mmask8 keep = _mm512_mask_cmp_pd_mask(keepT, ms, zero, _CMP_NEQ_UQ);
+        const int m = b.n;
+        _mm512_mask_compressstoreu_pd(b.dx + m, keep, dx);
+        _mm512_mask_compressstoreu_pd(b.dy + m, keep, dy);
+        _mm512_mask_compressstoreu_pd(b.dz + m, keep, dz);
+        _mm512_mask_compressstoreu_pd(b.d2 + m, keep, d2);
+        _mm512_mask_compressstoreu_pd(b.rs + m, keep, rs);
+        _mm512_mask_compressstoreu_pd(b.ms + m, keep, ms);
+        _mm512_mask_compressstoreu_pd(b.rr + m, keep, _mm512_mul_pd(ri, rj));
+        _mm256_mask_storeu_epi32(b.i + m, static_cast<__mmask8>((1u << __builtin_popcount(keep)) - 1u), iv);
+        _mm256_mask_compressstoreu_epi32(b.j + m, keep, jv);
+        _mm256_mask_compressstoreu_epi32(b.k + m, keep, _mm256_add_epi32(_mm256_set1_epi32(k), iota));
+        b.n = m + __builtin_popcount(keep);
+        // separated (and no bridge): the history is dropped
+        unsigned rel = static_cast<unsigned>(am & ~keepT & lm);
+        while (rel) {
+            const Index kk = k + __builtin_ctz(rel);
+            rel &= rel - 1;
+            act[kk] = 0;
+            if constexpr (H > 0) std::fill(hist + kk * H, hist + kk * H + H, 0.0);
+        }
+    }
+}
+#else
+constexpr bool kRowLanes = false;
+#endif
 
 // Shared by the pair loop's touching and bridged branches.
 // The relative motion at the contact point and the pair's per-particle data; returns the lever
@@ -424,6 +505,12 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         const HotParticle& hi = HP[i];
         const Vec3 xi = hi.x;
         const double Ri = hi.r;
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+        if constexpr (kRowLanes) {
+            rowLanes<A::enabled, H>(b, HP, nbr, act, hist, i, kb, ke, kEnd, F, T, process);
+            continue;
+        }
+#endif
         for (Index k = kb; k < ke; ++k) {
             // the gather of HP[j] misses the caches (measured: the loads of hj took ~45 % of this
             // pass): fetch the partner a few pairs ahead, both lines, and its force/torque slots
