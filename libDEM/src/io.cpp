@@ -13,7 +13,6 @@
 
 namespace dem {
 
-void buildNeighbourListImpl(System::State& s, bool restoring);
 
 using namespace vtkxml;
 
@@ -269,24 +268,37 @@ void System::readCheckpoint(const std::string& path) {
         s.wallReachTaken.clear();  // version 3: every particle takes the wall reach
         if (version >= 4) r.vec(s.wallReachTaken);
     }
+    // particle-particle histories by global ids; the liquid bridges among them are listed by the
+    // build as the one being repeated listed them
+    const auto nc = r.get<std::uint64_t>();
+    std::vector<GlobalId> pairIds;
+    std::vector<double> pairHist;
+    std::vector<std::pair<GlobalId, GlobalId>> bridged;
+    const int off = s.kernel->adhesionOffset;
+    for (std::uint64_t c = 0; c < nc; ++c) {
+        const GlobalId a = r.get<std::int64_t>(), bb = r.get<std::int64_t>();
+        pairIds.push_back(a);
+        pairIds.push_back(bb);
+        for (int k = 0; k < H; ++k) pairHist.push_back(r.get<double>());
+        if (s.wet && H > off && pairHist[c * H + off] > 0.0) bridged.emplace_back(a, bb);
+    }
     const double wallDisp = s.wallDisp;
-    buildNeighbourListImpl(s, true);
+    buildNeighbourListImpl(s, true, &bridged);
     s.wallDisp = wallDisp;
     s.needRebuild = needRebuild;
     std::unordered_map<GlobalId, Index> index;
     for (std::size_t i = 0; i < s.p.size(); ++i) index[s.p.id[i]] = static_cast<Index>(i);
-    const auto nc = r.get<std::uint64_t>();
     std::vector<double> h(H);
     for (std::uint64_t c = 0; c < nc; ++c) {
-        const GlobalId a = r.get<std::int64_t>(), bb = r.get<std::int64_t>();
-        for (int k = 0; k < H; ++k) h[k] = r.get<double>();
+        const GlobalId a = pairIds[2 * c], bb = pairIds[2 * c + 1];
         auto it = index.find(a);
         if (it == index.end()) continue;
         const Index i = it->second;
         for (Index k = s.start[i]; k < s.start[i + 1]; ++k)
             if (s.p.id[s.nbr[k]] == bb) {
                 s.active[k] = 1;
-                std::copy(h.begin(), h.end(), s.hist.begin() + static_cast<std::size_t>(k) * H);
+                std::copy(pairHist.begin() + c * H, pairHist.begin() + (c + 1) * H,
+                          s.hist.begin() + static_cast<std::size_t>(k) * H);
             }
     }
     std::unordered_map<Index, std::size_t> nearPos;

@@ -8,6 +8,12 @@
 // a pair depends on ids only, a contact's history never flips sign; it is
 // carried from the old list to the new one by matching global ids, through
 // spatial sorts and removals.
+//
+// Liquid bridges (an adhesion slot with state and a reach beyond contact): a pair needs the reach
+// only while it holds a bridge, and a bridge forms at contact. So the cells and the candidate scan
+// are the dry ones (contact + skin), and the pairs that held a bridge in the old list (or, when a
+// checkpoint is restored, in the checkpoint) are appended to their rows if they are beyond contact
+// + skin but within contact + reach + skin, in the order of the partners' global ids.
 #include "state.hpp"
 
 #include <omp.h>
@@ -103,8 +109,9 @@ void binCells(System::State& s, const std::vector<Vec3>& X, double cs, Vec3& lo,
 }  // namespace
 
 // restoring: build from s.x0 (a checkpoint's last-build positions) without
-// sorting, removing or counting a build, so the list equals the original one.
-void buildNeighbourListImpl(System::State& s, bool restoring) {
+// sorting, removing or counting a build, so the list equals the original one; bridged: the
+// checkpoint's bridged pairs (row id, partner id), which that build had appended.
+void buildNeighbourListImpl(System::State& s, bool restoring, const std::vector<std::pair<GlobalId, GlobalId>>* bridged) {
     Particles& p = s.p;
     const int H = s.H;
     constexpr int MW = System::State::maxWall;
@@ -125,6 +132,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     const std::size_t oldN = restoring ? 0 : std::min(s.listN, p.size());
     std::vector<Index> oldStart;
     std::vector<GlobalId> oldPartner;  // read for active pairs only
+    std::vector<Index> oldNbr;
     std::vector<double> oldHist;
     std::vector<std::uint8_t> oldActive;
     std::vector<Index> oldNearPos;
@@ -136,6 +144,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
         oldActive.swap(s.active);
         oldHist.swap(s.hist);
         oldPartner.swap(s.nbrId);
+        oldNbr.swap(s.nbr);
         oldNearPos.assign(oldN, -1);
         for (std::size_t q = 0; q < s.wallNear.size(); ++q)
             if (static_cast<std::size_t>(s.wallNear[q]) < oldN) oldNearPos[s.wallNear[q]] = static_cast<Index>(q);
@@ -192,10 +201,12 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
         return;
     }
 
-    // 3. cells (and the spatial sort: particles renumbered in cell order)
+    // 3. cells (and the spatial sort: particles renumbered in cell order); liquid bridges: the dry
+    //    cells (their pairs beyond contact + skin come from the old list, see the file's header)
+    const bool bridgeList = s.kernel->adhesionEnabled && s.maxExtraRange > 0.0 && H > s.kernel->adhesionOffset;
     double rmax = 0.0;
     for (double r : p.radius) rmax = std::max(rmax, r);
-    const double cut = 2.0 * rmax + s.maxExtraRange + s.skin;
+    const double cut = 2.0 * rmax + (bridgeList ? 0.0 : s.maxExtraRange) + s.skin;
     Vec3 lo;
     int dims[3];
     binCells(s, restoring ? s.x0 : p.x, cut, lo, dims, s.gridInv);
@@ -223,28 +234,63 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
     std::vector<ScanBuffer<Index>> part(nt);
     std::vector<ScanBuffer<GlobalId>> partId(nt);
     std::vector<std::size_t> partN(nt, 0);
-    const bool ranged = s.kernel->adhesionEnabled && s.maxExtraRange > 0.0;
-    // Adhesion with state (liquid bridges): a pair needs the reach beyond contact only while it
-    // holds a bridge, and a bridge forms at contact. So the list takes a pair within contact +
-    // skin (it may touch before the next build), or within contact + reach + skin if the old list
-    // had a bridge between the two (adhesion history > 0). The pairs left out would be released
-    // untouched by the force pass: results are bitwise the same, the list about half as long.
-    // Without an old list (first build, checkpoint restore) every pair within the reach is taken.
-    const bool bridgedOnly = ranged && !oldStart.empty() && H > s.kernel->adhesionOffset;
-    std::vector<Index> bStart(bridgedOnly ? N + 1 : 0, 0);
+    // an adhesion reach without state (every pair within it interacts): the cut-off includes it
+    const bool ranged = s.kernel->adhesionEnabled && s.maxExtraRange > 0.0 && !bridgeList;
+    // Liquid bridges: the pairs that held a bridge in the old list (adhesion history > 0), or in
+    // the checkpoint being restored, per new row in the order of the partners' global ids; each is
+    // appended to its row after the scan if it lies beyond contact + skin (the scan took it
+    // otherwise) and within contact + reach + skin. A restore appends the checkpoint's bridges by
+    // the same test, so it lists them as the build it repeats did: the pairs that build appended
+    // lay beyond contact + skin, so they cannot have touched since, and those still bridged are
+    // the checkpoint's; in the same order (by id). The pairs left out would be released untouched
+    // by the force pass (no bridge, not touching before the next build).
+    std::vector<Index> bStart(bridgeList ? N + 1 : 0, 0);
     std::vector<GlobalId> bIds;
-    if (bridgedOnly) {
-        const int off = s.kernel->adhesionOffset;
-        for (std::size_t i = 0; i < N; ++i) {
-            const Index oi = prev[i];
-            if (oi >= 0)
-                for (Index ok = oldStart[oi]; ok < oldStart[oi + 1]; ++ok)
-                    if (oldActive[ok] && oldHist[static_cast<std::size_t>(ok) * H + off] > 0.0) bIds.push_back(oldPartner[ok]);
+    std::vector<Index> bIdx;
+    if (bridgeList) {
+        std::vector<std::pair<GlobalId, Index>> rowB;
+        auto endRow = [&](std::size_t i) {
+            std::sort(rowB.begin(), rowB.end());
+            for (const auto& e : rowB) {
+                bIds.push_back(e.first);
+                bIdx.push_back(e.second);
+            }
+            rowB.clear();
             bStart[i + 1] = static_cast<Index>(bIds.size());
+        };
+        if (!restoring && !oldStart.empty()) {
+            const int off = s.kernel->adhesionOffset;
+            std::vector<Index> newOf(oldN, -1);
+            for (std::size_t i = 0; i < N; ++i)
+                if (prev[i] >= 0) newOf[prev[i]] = static_cast<Index>(i);
+            for (std::size_t i = 0; i < N; ++i) {
+                const Index oi = prev[i];
+                if (oi >= 0)
+                    for (Index ok = oldStart[oi]; ok < oldStart[oi + 1]; ++ok)
+                        if (oldActive[ok] && oldHist[static_cast<std::size_t>(ok) * H + off] > 0.0) {
+                            const Index j = newOf[oldNbr[ok]];
+                            if (j >= 0) rowB.emplace_back(oldPartner[ok], j);
+                        }
+                endRow(i);
+            }
+        } else if (restoring && bridged && !bridged->empty()) {
+            std::unordered_map<GlobalId, Index> index;
+            for (std::size_t i = 0; i < N; ++i) index[p.id[i]] = static_cast<Index>(i);
+            std::vector<std::vector<std::pair<GlobalId, Index>>> rows(N);
+            for (const auto& pr : *bridged) {
+                const auto a = index.find(pr.first), b = index.find(pr.second);
+                if (a != index.end() && b != index.end()) rows[a->second].emplace_back(pr.second, b->second);
+            }
+            for (std::size_t i = 0; i < N; ++i) {
+                rowB.swap(rows[i]);
+                endRow(i);
+            }
         }
     }
     const Index* BSTART = bStart.data();
     const GlobalId* BIDS = bIds.data();
+    const Index* BIDX = bIdx.data();
+    const double skin = s.skin;
     // cell-ordered copies: the candidate scan reads contiguous memory
     std::vector<Vec3> cX(N);
     std::vector<double> cR(N);
@@ -298,31 +344,13 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                         // the adhesion reach of the pair from the nMat x nMat table (the slot's
                         // range(), kept there by the wet set-up), branch-free as below
                         const double* rowRange = EXTRA + MATI[i] * nMat;
-                        if (!bridgedOnly) {
-                            for (Index m = mb; m < me; ++m) {
-                                const double rc = Ri + CR[m] + rowRange[CMAT[m]];
-                                const Vec3 dd = xi - CX[m];
-                                const bool take = (CID[m] > idi) & (dd.squaredNorm() < rc * rc);
-                                o[n] = cellOrder[m];
-                                oid[n] = CID[m];
-                                n += take;
-                            }
-                        } else {
-                            const GlobalId* bb = BIDS + BSTART[i];
-                            const GlobalId* be = BIDS + BSTART[i + 1];
-                            for (Index m = mb; m < me; ++m) {
-                                const double rt = Ri + CR[m];
-                                const double rc = rt + rowRange[CMAT[m]];
-                                const double d2 = (xi - CX[m]).squaredNorm();
-                                const bool later = CID[m] > idi;
-                                bool take = later & (d2 < rt * rt);
-                                // within the reach but not the contact + skin: taken if bridged; one
-                                // branch on the rare case (the id test alone is a coin flip)
-                                if (later & !take & (d2 < rc * rc) & (bb != be)) take = std::find(bb, be, CID[m]) != be;
-                                o[n] = cellOrder[m];
-                                oid[n] = CID[m];
-                                n += take;
-                            }
+                        for (Index m = mb; m < me; ++m) {
+                            const double rc = Ri + CR[m] + rowRange[CMAT[m]];
+                            const Vec3 dd = xi - CX[m];
+                            const bool take = (CID[m] > idi) & (dd.squaredNorm() < rc * rc);
+                            o[n] = cellOrder[m];
+                            oid[n] = CID[m];
+                            n += take;
                         }
                     } else {
                         // branch-free: write every candidate, advance only over the accepted ones
@@ -337,7 +365,25 @@ void buildNeighbourListImpl(System::State& s, bool restoring) {
                     }
                 }
             }
-            // the row order is the cell walk's: deterministic for a given state (restart-safe)
+            if (bridgeList && BSTART[i + 1] > BSTART[i]) {
+                // the row's bridged pairs beyond contact + skin (the scan's test, d^2 < rt^2, with
+                // the same expressions), within the reach
+                const double* rowRange = EXTRA + MATI[i] * nMat;
+                const Index qb = BSTART[i], qe = BSTART[i + 1];
+                Index* o = outIdx.room(n, qe - qb);
+                GlobalId* oid = outId.room(n, qe - qb);
+                for (Index q = qb; q < qe; ++q) {
+                    const Index j = BIDX[q];
+                    const double rt = Ri + (RAD[j] + skin);
+                    const double rc = rt + rowRange[MATI[j]];
+                    const double d2 = (xi - X[j]).squaredNorm();
+                    o[n] = j;
+                    oid[n] = BIDS[q];
+                    n += (d2 >= rt * rt) & (d2 < rc * rc);
+                }
+            }
+            // the row order is the cell walk's, then the appended bridges by id: deterministic
+            // for a given state (restart-safe)
             rowCount[i] = static_cast<Index>(n - before);
         }
         partN[t] = n;

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace dem {
@@ -222,6 +223,11 @@ void wetFilmOfNewParticle(System::State& s, Index i);
 
 // Neighbour list build with history transfer (neighbor.cpp).
 void buildNeighbourList(System::State& s);
+// restoring: the list of a checkpoint's last build, from s.x0, without sorting, removing or
+// counting a build; bridged: the checkpoint's pairs that hold a liquid bridge (row particle's id,
+// partner's id), listed again as the build being repeated listed them (see neighbor.cpp).
+void buildNeighbourListImpl(System::State& s, bool restoring,
+                            const std::vector<std::pair<GlobalId, GlobalId>>* bridged = nullptr);
 // Whether the list is still exact after a particle moved more than half the skin: the relative
 // displacements around the fast particles (list_validity.cpp).
 bool listStillValid(System::State& s);

@@ -12,7 +12,6 @@
 
 namespace dem {
 
-void buildNeighbourListImpl(System::State& s, bool restoring);
 long insertBatch(System& sys, InserterState& ins, long n);  // insertion.cpp
 
 void System::State::log(const std::string& m) const {

@@ -21,8 +21,9 @@ namespace {
 
 const double R = 0.5e-3;
 
-System twoSpheres(const std::string& capillary, double gap, bool viscous) {
+System twoSpheres(const std::string& capillary, double gap, bool viscous, double skin = 0.0) {
     SystemConfig cfg;
+    cfg.skin = skin;
     cfg.model = {"hertz", "hertzMindlin", "none", "liquidBridge"};
     cfg.gravity = Vec3::Zero();
     cfg.log = [](const std::string&) {};
@@ -160,6 +161,73 @@ TEST(WetContact, PulledApartPairRupturesExactlyAtScAndReturnsItsLiquid) {
     ASSERT_TRUE(ruptured);
     EXPECT_LT(rel(p.liquid[0], film0), 1e-15);  // as contributed: each film gets back its share
     EXPECT_LT(rel(p.liquid[1], film1), 1e-15);
+}
+
+// The list build takes the dry reach (contact + skin) and appends the pairs that held a bridge in
+// the old list. With a skin of 0.02 mm the bridge (s_c = 0.21 mm) is stretched across ten skins and
+// the list is rebuilt every few steps: the pair must stay listed, with the force of the kernel
+// (Willett et al. 2000, eq. 12-13, evaluated independently) at every step up to s_c, and a restart
+// from a checkpoint written while the bridge spans beyond the dry reach must repeat the run bitwise.
+TEST(WetContact, BridgeStretchedBeyondTheDryListReachKeepsItsKernelForceAndRestartsBitwise) {
+    const double skin = 0.02e-3;
+    auto make = [&] {
+        System s = twoSpheres("willett", -1e-7, false, skin);
+        s.setup();
+        s.step(1);  // touching: the bridge forms
+        return s;
+    };
+    auto pull = [](System& s) {
+        s.particles().v[0] = Vec3(-0.05, 0, 0);
+        s.particles().v[1] = Vec3(0.05, 0, 0);
+        s.step(1);
+    };
+    System sys = make();
+    ASSERT_EQ(sys.wetDiagnostics().bridges, 1);
+    const double V = sys.contacts()[0].history[3], sc = sys.contacts()[0].history[6];
+    ASSERT_GT(sc, 5 * skin);
+    bridge::CapillaryParams cp;
+    cp.model = bridge::CapillaryModel::Willett;
+    cp.surface_tension = 0.06;
+    cp.contact_angle = 0.2;
+    Particles& p = sys.particles();
+    const long builds0 = sys.neighbourBuilds();
+    const std::string ck = ::testing::TempDir() + "libdem_wet_stretched.ck";
+    long beyond = 0, written = -1;
+    for (long it = 0; it < 100000; ++it) {
+        pull(sys);
+        const double gap = (p.x[1] - p.x[0]).norm() - 2 * R;
+        const long nb = sys.wetDiagnostics().bridges;
+        ASSERT_EQ(nb, gap < sc ? 1 : 0) << "gap " << gap << " s_c " << sc;
+        if (nb == 0) break;
+        const double F = bridge::capillary_force(cp, R, gap, V);
+        ASSERT_LT(rel(p.f[0].x(), F), 1e-12) << "gap " << gap;
+        ASSERT_EQ(p.f[0].x(), -p.f[1].x());
+        beyond += gap > skin;
+        if (written < 0 && gap > 0.5 * sc) {
+            sys.writeCheckpoint(ck);
+            written = it;
+        }
+    }
+    const long builds = sys.neighbourBuilds() - builds0;
+    std::printf("stretched bridge: s_c %.3e m = %.1f skins, %ld steps beyond contact + skin, %ld list builds\n", sc,
+                sc / skin, beyond, builds);
+    EXPECT_GT(beyond, 20);
+    EXPECT_GT(builds, 5);
+    ASSERT_GE(written, 0);
+    // restart at half s_c and pull on: the same bits as the uninterrupted run, step by step
+    System a = make(), b = make();
+    for (long it = 0; it <= written; ++it) pull(a);
+    b.readCheckpoint(ck);
+    for (int it = 0; it < 400; ++it) {
+        pull(a);
+        pull(b);
+        ASSERT_EQ(std::memcmp(a.particles().x[1].data(), b.particles().x[1].data(), 24), 0) << it;
+        ASSERT_EQ(std::memcmp(a.particles().f[0].data(), b.particles().f[0].data(), 24), 0) << it;
+        ASSERT_EQ(a.wetDiagnostics().bridges, b.wetDiagnostics().bridges) << it;
+    }
+    EXPECT_EQ(a.particles().liquid[0], b.particles().liquid[0]);
+    EXPECT_EQ(a.wetDiagnostics().bridges, 0);  // ruptured meanwhile
+    std::remove(ck.c_str());
 }
 
 // 10,000 wet particles as a granular gas in a closed box (no gravity, random velocities up to
