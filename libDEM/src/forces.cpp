@@ -666,15 +666,56 @@ void forcesKernel(System::State& s) {
             // With bridges, their own largest reach (not the global wallRange): a point beyond it
             // holds no bridge of this particle, so it would add nothing
             const Index it0 = s.wallItemStart[q];
-            s.walls.queryNear(X[i], Ri, std::min(bridgeReach, s.wallRange[MAT[i]]), s.wallItems.data() + it0,
-                              static_cast<int>(s.wallItemStart[q + 1] - it0), buf);
+            const int nItems = static_cast<int>(s.wallItemStart[q + 1] - it0);
             WallKey* keys = &s.wallKeys[static_cast<std::size_t>(q) * MW];
             double* wh = H > 0 ? &s.wallHist[static_cast<std::size_t>(q) * MW * H] : nullptr;
             const int oldCount = s.wallCount[q];
+            if constexpr (A::enabled) {
+                // Most bridged particles touch the features of all their bridges (96 % of these
+                // queries in the wet hopper): then the query within R (the dry one, a quarter of the
+                // candidates) gives the same contacts as the one with the bridges' reach - the
+                // points beyond contact that the wide query adds hold no bridge (every bridge's
+                // feature is matched exactly, which takes precedence below), so they add nothing.
+                // Otherwise the wide query.
+                if (bridged) {
+                    s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf);
+                    bool all = true;
+                    for (int m = 0; m < oldCount && all; ++m) {
+                        if (!(wh[m * H + HA] > 0.0)) continue;
+                        bool found = false;
+                        for (const WallContactPoint& pt : buf)
+                            found |= keys[m].wall == pt.wall && keys[m].feature == pt.feature && pt.material >= 0 &&
+                                     pt.material < nMat;
+                        all = found;
+                    }
+                    if (!all) {
+                        buf.clear();
+                        s.walls.queryNear(X[i], Ri, std::min(bridgeReach, s.wallRange[MAT[i]]), s.wallItems.data() + it0,
+                                          nItems, buf);
+                    }
+                } else {
+                    s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf);
+                }
+            } else {
+                s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf);
+            }
             WallKey newKeys[MW];
             double newHist[MW * H + 1];
             int nn = 0;
             [[maybe_unused]] bool used[MW] = {};  // wet: an old history is handed to one new contact only
+            // wet: the old history holding a bridge whose feature is reported again stays with it (an
+            // adjacent feature sorted first does not take it over); reserved before the hand-overs
+            [[maybe_unused]] bool reserved[MW] = {};
+            if constexpr (A::enabled && H > 0) {
+                for (const WallContactPoint& pt : buf) {
+                    if (pt.material < 0 || pt.material >= nMat) continue;
+                    for (int m = 0; m < oldCount; ++m)
+                        if (keys[m].wall == pt.wall && keys[m].feature == pt.feature) {
+                            reserved[m] = wh[m * H + HA] > 0.0;
+                            break;
+                        }
+                }
+            }
             for (const WallContactPoint& pt : buf) {
                 const double delta = Ri - pt.distance;
                 if (!A::enabled && delta <= 0.0) continue;
@@ -691,13 +732,15 @@ void forcesKernel(System::State& s) {
                     int m = 0;
                     if constexpr (A::enabled) {
                         // as below, but a history holding a bridge (liquid) is never copied to two
-                        // contacts; one without a bridge is handed over as by the dry law, so a wet
-                        // law without liquid gives the dry bits
+                        // contacts, and is handed over to an adjacent feature only if its own is not
+                        // reported (reserved); one without a bridge is handed over as by the dry law,
+                        // so a wet law without liquid gives the dry bits
                         while (m < oldCount && (used[m] || !(keys[m].wall == pt.wall && keys[m].feature == pt.feature))) ++m;
                         if (m == oldCount) {
                             m = 0;
-                            while (m < oldCount && (used[m] || !(keys[m].wall == pt.wall &&
-                                                                  s.walls.featuresAdjacent(pt.wall, keys[m].feature, pt.feature))))
+                            while (m < oldCount && (used[m] || reserved[m] ||
+                                                    !(keys[m].wall == pt.wall &&
+                                                      s.walls.featuresAdjacent(pt.wall, keys[m].feature, pt.feature))))
                                 ++m;
                         }
                         if (m < oldCount && wh[m * H + HA] > 0.0) used[m] = true;
