@@ -331,18 +331,59 @@ void wetDetachRemoved(System::State& s) {
     if (!any) return;
     // 1. their bridges rupture (liquid back to both films, in list order)
     if (s.start.size() == s.listN + 1 && s.listN <= p.size()) {
-        for (std::size_t i = 0; i < s.listN; ++i)
-            for (Index k = s.start[i]; k < s.start[i + 1]; ++k) {
-                const Index j = s.nbr[k];
-                if (!(gone[i] || gone[j])) continue;  // (before the history: most pairs stay)
-                double* h = &s.hist[static_cast<std::size_t>(k) * H + off];
-                if (!(h[0] > 0.0)) continue;
-                const bridge::LiquidTransfer t = bridge::rupture_bridge(w.split, L[i], L[j], bridge::unpack(h));
-                L[i] = t.film_i;
-                L[j] = t.film_j;
-                std::fill(h, h + bridge::bridge_history_size, 0.0);
-                ++w.ruptures;
+        auto rupture = [&](std::size_t i, Index k) {
+            const Index j = s.nbr[k];
+            double* h = &s.hist[static_cast<std::size_t>(k) * H + off];
+            if (!(h[0] > 0.0)) return;
+            const bridge::LiquidTransfer t = bridge::rupture_bridge(w.split, L[i], L[j], bridge::unpack(h));
+            L[i] = t.film_i;
+            L[j] = t.film_j;
+            std::fill(h, h + bridge::bridge_history_size, 0.0);
+            ++w.ruptures;
+        };
+        // The rows that can hold a pair of a leaving particle g: g's own, and those of the particles
+        // whose position at the list build lay within the longest cut-off of g's (2 R_max + reach +
+        // skin; bridged pairs appended beyond the scan's cut-off included): the cells of the build's
+        // grid around g's. Their pairs with a leaving particle, in list order, are those a scan of
+        // the whole list finds (as before; ~27 cells instead of every row).
+        const std::size_t nRows = s.listN;
+        const bool grid = s.cellOf.size() >= nRows && s.cellOrder.size() >= nRows &&
+                          s.cellStart.size() == static_cast<std::size_t>(s.gridDims[0]) * s.gridDims[1] * s.gridDims[2] + 1 &&
+                          s.gridDims[0] > 0;
+        if (!grid) {
+            for (std::size_t i = 0; i < nRows; ++i)
+                for (Index k = s.start[i]; k < s.start[i + 1]; ++k)
+                    if (gone[i] || gone[s.nbr[k]]) rupture(i, k);  // (before the history: most pairs stay)
+        } else {
+            double rmax = 0.0;
+            for (double r : p.radius) rmax = std::max(rmax, r);
+            const double D = 2.0 * rmax + s.maxExtraRange + s.skin;
+            int reach[3];
+            for (int d = 0; d < 3; ++d) {
+                const double c = D * s.gridInv[d];
+                reach[d] = c < s.gridDims[d] ? static_cast<int>(c) + 1 : s.gridDims[d];
             }
+            const int nx = s.gridDims[0], ny = s.gridDims[1], nz = s.gridDims[2];
+            std::vector<std::pair<Index, Index>> hits;  // (list position, row)
+            auto scanRow = [&](Index i) {
+                for (Index k = s.start[i]; k < s.start[i + 1]; ++k)
+                    if (gone[i] || gone[s.nbr[k]]) hits.emplace_back(k, i);
+            };
+            for (std::size_t g = 0; g < nRows; ++g) {
+                if (!gone[g]) continue;
+                const Index c = s.cellOf[g];
+                const int cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+                for (int z = std::max(cz - reach[2], 0); z <= std::min(cz + reach[2], nz - 1); ++z)
+                    for (int y = std::max(cy - reach[1], 0); y <= std::min(cy + reach[1], ny - 1); ++y)
+                        for (int x = std::max(cx - reach[0], 0); x <= std::min(cx + reach[0], nx - 1); ++x) {
+                            const Index cell = (z * ny + y) * nx + x;
+                            for (Index m = s.cellStart[cell]; m < s.cellStart[cell + 1]; ++m) scanRow(s.cellOrder[m]);
+                        }
+            }
+            std::sort(hits.begin(), hits.end());
+            hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+            for (const auto& hk : hits) rupture(static_cast<std::size_t>(hk.second), hk.first);
+        }
         for (std::size_t q = 0; q < s.wallNear.size(); ++q) {
             const Index i = s.wallNear[q];
             if (!gone[i]) continue;
