@@ -8,7 +8,8 @@
 // -fno-trapping-math (CMakeLists.txt) so that GCC if-converts them: both sides of a select are
 // computed in every lane, so every division and square root must have a valid operand in every
 // lane - a bridge's volume is > 0, radii are > 0, h_eff >= h_min > 0 whenever a viscous term is
-// on (WetConfig check) - and the logarithm is taken only where it is used (a separate loop).
+// on (WetConfig check); the logarithm (bridge::lubrication_log, the slot path's too) in a
+// separate vectorised loop, 0 where it is not used.
 #include "dem/bridge/wet_contact.hpp"
 #include "pair_batch.hpp"
 
@@ -52,11 +53,12 @@ void liquidBridgeLanes(const PairBatch& b, const DryLanes& L, BridgeLanes& B, in
     // ln(R*/h_eff) where the tangential coefficient is not the touching bridge's kept one (a lane
     // whose logarithm is not used gets 0: no NaN reaches the max of the bracket)
     if (vTangential) {
+#pragma omp simd
         for (int m = 0; m < n; ++m) {
             const double gap = -b.delta[m];
             const double Rs = 0.5 * B.R[m];
             const bool skip = !(B.vol[m] > 0.0) || gap >= B.sc[m] || (gap <= hMin && Rs == cvR);
-            B.lg[m] = skip ? 0.0 : std::log(Rs / std::max(gap, hMin));
+            B.lg[m] = skip ? 0.0 : bridge::lubrication_log(Rs / std::max(gap, hMin));
         }
     }
 #pragma omp simd

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "dem/bridge/capillary.hpp"
 #include "dem/bridge/viscous.hpp"
@@ -79,4 +80,29 @@ TEST(BridgeViscous, LubricationApproachUnderConstantForce)
     const double hm = 1e-6;
     const double v_at_min = F / viscous_normal_coefficient(Rs, 0.0, eta, hm);
     EXPECT_NEAR(v_at_min, F * hm / (6.0 * pi * eta * Rs * Rs), 1e-15);
+}
+
+// The lubrication logarithm of eq. (6) without library calls (vectorised in the contact loop)
+// against std::log: within 1 ulp over the doubles' normal range, densely where the contact loop
+// uses it (R*/h_eff from ~1e-3 to ~1e6) and around x = 1 (the series' worst case, m -> sqrt(2)).
+TEST(BridgeViscous, LubricationLogMatchesStdLog)
+{
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double worst = 0.0;
+    auto check = [&](double x) {
+        const double a = lubrication_log(x), b = std::log(x);
+        const double ulp = std::nextafter(std::abs(b), INFINITY) - std::abs(b);
+        const double e = b == 0.0 ? std::abs(a) : std::abs(a - b) / ulp;
+        worst = std::max(worst, e);
+        ASSERT_LE(e, 1.0) << "x = " << x << ": " << a << " vs " << b;
+    };
+    for (int k = 0; k < 400000; ++k) check(std::exp(-690.0 + 1380.0 * u(rng)));  // 1e-300 .. 1e300
+    for (int k = 0; k < 400000; ++k) check(std::exp(-7.0 + 21.0 * u(rng)));      // 1e-3 .. 1.3e6
+    for (int k = 0; k < 200000; ++k) check(1.0 + 1e-6 * (u(rng) - 0.5));
+    for (int k = 0; k < 200000; ++k) check(std::sqrt(2.0) * (1.0 + 1e-9 * (u(rng) - 0.5)));
+    check(1.0);
+    check(2.0);
+    check(0.5);
+    std::printf("lubrication_log vs std::log: worst %.2f ulp over 1.2e6 arguments\n", worst);
 }

@@ -22,6 +22,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "dem/types.hpp"
 
@@ -41,6 +43,46 @@ inline double viscous_normal_coefficient(double Rstar, double gap, double eta, d
     return 6.0 * pi * eta * Rstar * Rstar / h;
 }
 
+// ln x for a normal x > 0, written without library calls so that the contact loop's lanes take the
+// lubrication logarithm ln(R*/h_eff) of eq. (6) in one vectorised loop (std::log is a scalar call,
+// ~4 % of a wet discharge): x = 2^e m with m in [sqrt(1/2), sqrt(2)), ln x = e ln 2 + 2 atanh(z),
+// z = (m - 1)/(m + 1), |z| <= 0.1716, the atanh series to z^23 (the next term is below 1e-19 of
+// the sum); ln 2 in two parts (hi: 32 significant bits, so e ln2_hi is exact). Within 1 ulp of
+// std::log (test LubricationLogMatchesStdLog). Not for 0, subnormals, inf, NaN.
+inline double lubrication_log(double x)
+{
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    // the biased exponent as a double: placed in the mantissa of 2^52 (exact), 2^52 + 1023 removed
+    const std::uint64_t eb = (b >> 52) | 0x4330000000000000ULL;
+    double e;
+    std::memcpy(&e, &eb, sizeof e);
+    e = (e - 4503599627370496.0) - 1023.0;
+    const std::uint64_t mb = (b & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;  // m in [1, 2)
+    double m;
+    std::memcpy(&m, &mb, sizeof m);
+    const bool up = m > 1.4142135623730951;
+    m = up ? 0.5 * m : m;
+    e = up ? e + 1.0 : e;
+    // ln m = ln(1 + f) = f - (f^2/2 - z (f^2/2 + R)), z = f/(2 + f), R = 2 z^2/3 + 2 z^4/5 + ... (the
+    // atanh series rearranged so that the exact f carries the result: below 1 ulp for m near 1)
+    const double f = m - 1.0, z = f / (2.0 + f), z2 = z * z, hfsq = 0.5 * f * f;
+    double r = 2.0 / 23.0;
+    r = r * z2 + 2.0 / 21.0;
+    r = r * z2 + 2.0 / 19.0;
+    r = r * z2 + 2.0 / 17.0;
+    r = r * z2 + 2.0 / 15.0;
+    r = r * z2 + 2.0 / 13.0;
+    r = r * z2 + 2.0 / 11.0;
+    r = r * z2 + 2.0 / 9.0;
+    r = r * z2 + 2.0 / 7.0;
+    r = r * z2 + 2.0 / 5.0;
+    r = r * z2 + 2.0 / 3.0;
+    r *= z2;
+    constexpr double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
+    return e * ln2_hi + (f - (hfsq - (z * (hfsq + r) + e * ln2_lo)));
+}
+
 // c_t = 6 pi eta R* max(0, 8/15 ln(R*/h_eff) + 0.9588)  [N s/m], from ln(R*/h_eff) (the contact
 // loop takes the logarithms of a batch first, then the rest lane by lane)
 inline double viscous_tangential_coefficient_of_log(double Rstar, double log_ratio, double eta)
@@ -51,7 +93,7 @@ inline double viscous_tangential_coefficient_of_log(double Rstar, double log_rat
 inline double viscous_tangential_coefficient(double Rstar, double gap, double eta, double h_min)
 {
     const double h = std::max(gap, h_min);
-    return viscous_tangential_coefficient_of_log(Rstar, std::log(Rstar / h), eta);
+    return viscous_tangential_coefficient_of_log(Rstar, lubrication_log(Rstar / h), eta);
 }
 
 // Viscous force on particle i (see the sign convention above).
