@@ -13,7 +13,7 @@
 // only while it holds a bridge, and a bridge forms at contact. So the cells and the candidate scan
 // are the dry ones (contact + skin), and the pairs that held a bridge in the old list (or, when a
 // checkpoint is restored, in the checkpoint) are appended to their rows if they are beyond contact
-// + skin but within contact + reach + skin, in the order of the partners' global ids.
+// + skin but within contact + reach + skin, in the old list's order (the checkpoint's).
 #include "state.hpp"
 
 #include <omp.h>
@@ -237,20 +237,19 @@ void buildNeighbourListImpl(System::State& s, bool restoring, const std::vector<
     // an adhesion reach without state (every pair within it interacts): the cut-off includes it
     const bool ranged = s.kernel->adhesionEnabled && s.maxExtraRange > 0.0 && !bridgeList;
     // Liquid bridges: the pairs that held a bridge in the old list (adhesion history > 0), or in
-    // the checkpoint being restored, per new row in the order of the partners' global ids; each is
-    // appended to its row after the scan if it lies beyond contact + skin (the scan took it
-    // otherwise) and within contact + reach + skin. A restore appends the checkpoint's bridges by
-    // the same test, so it lists them as the build it repeats did: the pairs that build appended
-    // lay beyond contact + skin, so they cannot have touched since, and those still bridged are
-    // the checkpoint's; in the same order (by id). The pairs left out would be released untouched
-    // by the force pass (no bridge, not touching before the next build).
+    // the checkpoint being restored, per new row in the old list's order; each is appended to its
+    // row after the scan if it lies beyond contact + skin (the scan took it otherwise) and within
+    // contact + reach + skin. A restore appends the checkpoint's bridges by the same test, so it
+    // lists them as the build it repeats did: the pairs that build appended lay beyond contact +
+    // skin, so they cannot have touched since, and those still bridged are the checkpoint's, which
+    // lists them in that build's list order. The pairs left out would be released untouched by the
+    // force pass (no bridge, not touching before the next build).
     std::vector<Index> bStart(bridgeList ? N + 1 : 0, 0);
     std::vector<GlobalId> bIds;
     std::vector<Index> bIdx;
     if (bridgeList) {
         std::vector<std::pair<GlobalId, Index>> rowB;
         auto endRow = [&](std::size_t i) {
-            std::sort(rowB.begin(), rowB.end());
             for (const auto& e : rowB) {
                 bIds.push_back(e.first);
                 bIdx.push_back(e.second);
@@ -382,7 +381,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring, const std::vector<
                     n += (d2 >= rt * rt) & (d2 < rc * rc);
                 }
             }
-            // the row order is the cell walk's, then the appended bridges by id: deterministic
+            // the row order is the cell walk's, then the appended bridges in the old order: deterministic
             // for a given state (restart-safe)
             rowCount[i] = static_cast<Index>(n - before);
         }

@@ -41,9 +41,10 @@ System twoSpheres(const std::string& capillary, double gap, bool viscous, double
 
 // Scene: a box with a floor, poured wet particles; outlets are added by the tests.
 System wetScene(int threads, long count, double w, const std::string& capillary = "willett",
-                const std::string& split = "asContributed") {
+                const std::string& split = "asContributed", double skin = 0.0) {
     using namespace dem;
     SystemConfig cfg;
+    cfg.skin = skin;
     cfg.threads = threads;
     cfg.minParticlesPerThread = 0;
     cfg.model = {"hertz", "hertzMindlin", "epsd", "liquidBridge"};
@@ -341,6 +342,31 @@ TEST(WetContact, RestartReproducesTheUninterruptedRun) {
     EXPECT_EQ(a.liquid.left, b.liquid.left);
     EXPECT_EQ(a.liquid.bridge, b.liquid.bridge);
     EXPECT_GT(a.bridges, 0);
+    std::remove(ck.c_str());
+}
+
+// The same with a skin of 0.02 mm (the bridges reach ~10 skins beyond contact): at the checkpoint
+// hundreds of bridged pairs lie beyond the dry list reach, appended to their rows (several to a
+// row) in the order the restore must repeat.
+TEST(WetContact, RestartWithManyBridgesBeyondTheDryReachReproducesTheRun) {
+    auto make = [] { return wetScene(1, 300, 0.1, "willett", "asContributed", 0.02e-3); };
+    System full = make();
+    full.step(2500);
+    const std::string ck = ::testing::TempDir() + "libdem_wet_restart_skin.ck";
+    full.writeCheckpoint(ck);
+    full.step(1500);
+    System re = make();
+    re.readCheckpoint(ck);
+    re.step(1500);
+    ASSERT_EQ(full.size(), re.size());
+    for (std::size_t i = 0; i < full.size(); ++i) {
+        EXPECT_EQ(std::memcmp(full.particles().x[i].data(), re.particles().x[i].data(), 24), 0);
+        EXPECT_EQ(full.particles().liquid[i], re.particles().liquid[i]);
+    }
+    const WetDiagnostics a = full.wetDiagnostics(), b = re.wetDiagnostics();
+    EXPECT_EQ(a.formations, b.formations);
+    EXPECT_EQ(a.liquid.bridge, b.liquid.bridge);
+    EXPECT_GT(a.bridges, 100);
     std::remove(ck.c_str());
 }
 
