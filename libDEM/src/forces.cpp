@@ -53,7 +53,7 @@ template <class Law>
 constexpr bool kBridgeLanes = kWetLanes<Law> && std::is_same_v<typename Law::Adhesion, AdhesionLiquidBridge>;
 
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
-constexpr bool kRowLanes = true;
+#define DEM_ROW_LANES 1
 constexpr Index kPrefetchLanes = 16;  // list pairs ahead
 // Pass 1 of one list row with AVX-512, 8 list pairs at a time: the partners' positions, radii
 // and inverse masses gathered from the packed array, the touch test in lanes, and the kept pairs
@@ -127,7 +127,7 @@ DEM_INLINE void rowLanes(PairBatch& b, const HotParticle* HP, const Index* nbr, 
     }
 }
 #else
-constexpr bool kRowLanes = false;
+#define DEM_ROW_LANES 0
 #endif
 
 // Shared by the pair loop's touching and bridged branches.
@@ -357,8 +357,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     uniform &= laneMu[m] == c.mu;
                 }
             }
-            if constexpr (A::enabled) oneType = uniform;
             if constexpr (A::enabled) {
+                oneType = uniform;
                 if (!uniform) {
                     oneType = true;
                     for (int m = 0; m < n; ++m) oneType &= pairType[m] == type0;
@@ -505,11 +505,9 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         const HotParticle& hi = HP[i];
         const Vec3 xi = hi.x;
         const double Ri = hi.r;
-#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
-        if constexpr (kRowLanes) {
-            rowLanes<A::enabled, H>(b, HP, nbr, act, hist, i, kb, ke, kEnd, F, T, process);
-            continue;
-        }
+#if DEM_ROW_LANES
+        rowLanes<A::enabled, H>(b, HP, nbr, act, hist, i, kb, ke, kEnd, F, T, process);
+        continue;
 #endif
         for (Index k = kb; k < ke; ++k) {
             // the gather of HP[j] misses the caches (measured: the loads of hj took ~45 % of this
@@ -670,6 +668,7 @@ void forcesKernel(System::State& s) {
             WallKey* keys = &s.wallKeys[static_cast<std::size_t>(q) * MW];
             double* wh = H > 0 ? &s.wallHist[static_cast<std::size_t>(q) * MW * H] : nullptr;
             const int oldCount = s.wallCount[q];
+            s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf);
             if constexpr (A::enabled) {
                 // Most bridged particles touch the features of all their bridges (96 % of these
                 // queries in the wet hopper): then the query within R (the dry one, a quarter of the
@@ -677,27 +676,20 @@ void forcesKernel(System::State& s) {
                 // points beyond contact that the wide query adds hold no bridge (every bridge's
                 // feature is matched exactly, which takes precedence below), so they add nothing.
                 // Otherwise the wide query.
-                if (bridged) {
-                    s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf);
-                    bool all = true;
-                    for (int m = 0; m < oldCount && all; ++m) {
-                        if (!(wh[m * H + HA] > 0.0)) continue;
-                        bool found = false;
-                        for (const WallContactPoint& pt : buf)
-                            found |= keys[m].wall == pt.wall && keys[m].feature == pt.feature && pt.material >= 0 &&
-                                     pt.material < nMat;
-                        all = found;
-                    }
-                    if (!all) {
-                        buf.clear();
-                        s.walls.queryNear(X[i], Ri, std::min(bridgeReach, s.wallRange[MAT[i]]), s.wallItems.data() + it0,
-                                          nItems, buf);
-                    }
-                } else {
-                    s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf);
+                bool all = true;
+                for (int m = 0; bridged && m < oldCount && all; ++m) {
+                    if (!(wh[m * H + HA] > 0.0)) continue;
+                    bool found = false;
+                    for (const WallContactPoint& pt : buf)
+                        found |= keys[m].wall == pt.wall && keys[m].feature == pt.feature && pt.material >= 0 &&
+                                 pt.material < nMat;
+                    all = found;
                 }
-            } else {
-                s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf);
+                if (!all) {
+                    buf.clear();
+                    s.walls.queryNear(X[i], Ri, std::min(bridgeReach, s.wallRange[MAT[i]]), s.wallItems.data() + it0,
+                                      nItems, buf);
+                }
             }
             WallKey newKeys[MW];
             double newHist[MW * H + 1];
