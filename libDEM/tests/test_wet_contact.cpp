@@ -10,10 +10,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <utility>
 
 using namespace dem;
 
@@ -317,32 +319,40 @@ TEST(WetContact, OneAndTwoThreadsAgree) {
     EXPECT_LT(rel(a.liquidBalance().film, b.liquidBalance().film), 1e-12);
 }
 
+// Runs make() for `before` steps, checkpoints, runs `after` more; restores a fresh make() from the
+// checkpoint and runs `after` steps; expects bitwise the same positions and films. Returns the
+// diagnostics of the uninterrupted and the restarted run.
+template <class Make>
+std::pair<WetDiagnostics, WetDiagnostics> restartAndCompare(Make make, long before, long after, const char* file) {
+    System full = make();
+    full.step(before);
+    const std::string ck = ::testing::TempDir() + file;
+    full.writeCheckpoint(ck);
+    full.step(after);
+    System re = make();
+    re.readCheckpoint(ck);
+    re.step(after);
+    std::remove(ck.c_str());
+    EXPECT_EQ(full.size(), re.size());
+    for (std::size_t i = 0; i < std::min(full.size(), re.size()); ++i) {
+        EXPECT_EQ(std::memcmp(full.particles().x[i].data(), re.particles().x[i].data(), 24), 0);
+        EXPECT_EQ(full.particles().liquid[i], re.particles().liquid[i]);
+    }
+    return {full.wetDiagnostics(), re.wetDiagnostics()};
+}
+
 TEST(WetContact, RestartReproducesTheUninterruptedRun) {
     auto make = [] {
         System s = wetScene(1, 300, 0.1, "toroidal");
         s.addOutlet(Region::box(Vec3(0, 0, -1), Vec3(0.004, 0.004, 0.0012)), "corner");
         return s;
     };
-    System full = make();
-    full.step(3000);
-    const std::string ck = ::testing::TempDir() + "libdem_wet_restart.ck";
-    full.writeCheckpoint(ck);
-    full.step(3000);
-    System re = make();
-    re.readCheckpoint(ck);
-    re.step(3000);
-    ASSERT_EQ(full.size(), re.size());
-    for (std::size_t i = 0; i < full.size(); ++i) {
-        EXPECT_EQ(std::memcmp(full.particles().x[i].data(), re.particles().x[i].data(), 24), 0);
-        EXPECT_EQ(full.particles().liquid[i], re.particles().liquid[i]);
-    }
-    const WetDiagnostics a = full.wetDiagnostics(), b = re.wetDiagnostics();
+    const auto [a, b] = restartAndCompare(make, 3000, 3000, "libdem_wet_restart.ck");
     EXPECT_EQ(a.bridges, b.bridges);
     EXPECT_EQ(a.formations, b.formations);
     EXPECT_EQ(a.liquid.left, b.liquid.left);
     EXPECT_EQ(a.liquid.bridge, b.liquid.bridge);
     EXPECT_GT(a.bridges, 0);
-    std::remove(ck.c_str());
 }
 
 // The same with a skin of 0.02 mm (the bridges reach ~10 skins beyond contact): at the checkpoint
@@ -350,24 +360,10 @@ TEST(WetContact, RestartReproducesTheUninterruptedRun) {
 // row) in the order the restore must repeat.
 TEST(WetContact, RestartWithManyBridgesBeyondTheDryReachReproducesTheRun) {
     auto make = [] { return wetScene(1, 300, 0.1, "willett", "asContributed", 0.02e-3); };
-    System full = make();
-    full.step(2500);
-    const std::string ck = ::testing::TempDir() + "libdem_wet_restart_skin.ck";
-    full.writeCheckpoint(ck);
-    full.step(1500);
-    System re = make();
-    re.readCheckpoint(ck);
-    re.step(1500);
-    ASSERT_EQ(full.size(), re.size());
-    for (std::size_t i = 0; i < full.size(); ++i) {
-        EXPECT_EQ(std::memcmp(full.particles().x[i].data(), re.particles().x[i].data(), 24), 0);
-        EXPECT_EQ(full.particles().liquid[i], re.particles().liquid[i]);
-    }
-    const WetDiagnostics a = full.wetDiagnostics(), b = re.wetDiagnostics();
+    const auto [a, b] = restartAndCompare(make, 2500, 1500, "libdem_wet_restart_skin.ck");
     EXPECT_EQ(a.formations, b.formations);
     EXPECT_EQ(a.liquid.bridge, b.liquid.bridge);
     EXPECT_GT(a.bridges, 100);
-    std::remove(ck.c_str());
 }
 
 TEST(WetContact, WetLawWithoutLiquidGivesTheDryBits) {
