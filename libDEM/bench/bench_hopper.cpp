@@ -6,7 +6,7 @@
 //
 //   bench_hopper [-n 20000] [-E 2.7e6] [-threads 1] [-settle 0.6] [-discharge 0.5] [-stl hopper.stl]
 //                [-vtk dir] [-static steps] [-skin m] [-save settled.chk] [-load settled.chk] [-final end.chk]
-//                [-settleSpeed m/s]
+//                [-settleSpeed m/s] [-rebuild relative|absolute] [-candidates on|off]
 #include "dem/system.hpp"
 #include "dem/walls/triangle_mesh.hpp"
 
@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     std::string stl, vtk, save, load, final;
     long staticSteps = 2000;
     bool relative = true;
+    bool candidates = true;
     for (int a = 1; a + 1 < argc; a += 2) {
         const std::string k = argv[a];
         if (k == "-n") n = std::atol(argv[a + 1]);
@@ -72,8 +73,9 @@ int main(int argc, char** argv) {
         else if (k == "-static") staticSteps = std::atol(argv[a + 1]);
         else if (k == "-settleSpeed") settleSpeed = std::atof(argv[a + 1]);
         else if (k == "-rebuild") relative = std::string(argv[a + 1]) != "absolute";  // relative | absolute
+        else if (k == "-candidates") candidates = std::string(argv[a + 1]) != "off";  // on | off (A/B of the same binary)
         else {
-            std::fprintf(stderr, "unknown option %s; valid: -n -E -threads -settle -discharge -static -stl -vtk -skin -save -load -final -rebuild -settleSpeed\n", k.c_str());
+            std::fprintf(stderr, "unknown option %s; valid: -n -E -threads -settle -discharge -static -stl -vtk -skin -save -load -final -rebuild -candidates -settleSpeed\n", k.c_str());
             return 2;
         }
     }
@@ -82,6 +84,7 @@ int main(int argc, char** argv) {
     cfg.threads = threads;
     cfg.skin = skin;
     cfg.relativeRebuild = relative;
+    cfg.contactCandidates = candidates;
     cfg.timeStepFraction = 0.2;
     cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);  // 0.2 of Rayleigh for d = 2 mm
     System sys(cfg);

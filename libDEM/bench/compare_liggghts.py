@@ -5,7 +5,7 @@ Same scene in both: dry 2 mm spheres (rho 7400, nu 0.3, e 0.5, mu 0.3), Hertz + 
 history, conical hopper from the same STL (cylinder radius 40 mm, cone half-angle 30 deg,
 orifice 16 mm), time step 0.2 of Rayleigh, same skin; random pack, settle on a closed gate, a
 timed static phase, then discharge. Prints particle-steps per second of each code per phase,
-their ratio, peak memory per particle (/usr/bin/time) and the discharge mass flow of both
+their ratio, peak memory per particle (/usr/bin/time; with MPI the sum of the ranks' peaks) and the discharge mass flow of both
 against Beverloo. Medians over --repeat runs, the two codes alternating.
 
 usage: compare_liggghts.py --bench build/libDEM/bench_hopper [--n 20000 80000] [--E 2.7e6 5e6]
@@ -21,14 +21,24 @@ import argparse, math, os, re, statistics, subprocess, sys, tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def run(cmd, cwd, env=None):
-    full = ["/usr/bin/time", "-v"] + cmd
+def run(cmd, cwd, env=None, ranks=0):
+    """Runs cmd under /usr/bin/time -v; returns its output and its peak resident memory [B].
+    ranks > 0: cmd is "mpirun ... -np ranks" followed by the program, and each rank runs under its
+    own /usr/bin/time (the rusage of mpirun holds only the largest child's peak, not the sum);
+    the memory returned is the sum of the ranks' peaks."""
+    if ranks > 0:
+        at = cmd.index(str(ranks)) + 1
+        full = cmd[:at] + ["/usr/bin/time", "-v"] + cmd[at:]
+    else:
+        full = ["/usr/bin/time", "-v"] + cmd
     p = subprocess.run(full, cwd=cwd, env=env, capture_output=True, text=True)
     out = p.stdout + p.stderr
     if p.returncode != 0:
         sys.exit("failed: %s\n%s" % (" ".join(cmd), out[-3000:]))
-    rss = float(re.search(r"Maximum resident set size \(kbytes\): (\d+)", out).group(1)) * 1024
-    return out, rss
+    peaks = [float(k) * 1024 for k in re.findall(r"Maximum resident set size \(kbytes\): (\d+)", out)]
+    if ranks > 0 and len(peaks) != ranks:
+        sys.exit("expected %d ranks' /usr/bin/time reports, found %d: %s" % (ranks, len(peaks), " ".join(cmd)))
+    return out, sum(peaks)
 
 
 def libdem(a, n, E, threads, work):
@@ -53,7 +63,7 @@ def liggghts(a, n, E, procs, work, geo):
           ["liggghts", "-in", os.path.join(HERE, "liggghts", "in.hopper"), "-log", "log.lammps"]
     for k, v in var.items():
         cmd += ["-var", k, str(v)]
-    out, rss = run(cmd, work)
+    out, rss = run(cmd, work, ranks=procs if procs > 1 else 0)
     loops = re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps with (\d+) atoms", out)
     # loops: [insert(1 step), settle, static, discharge]
     t_static, s_static, n_static = float(loops[2][0]), int(loops[2][1]), int(loops[2][2])
@@ -65,7 +75,7 @@ def liggghts(a, n, E, procs, work, geo):
     half = rows[len(rows) // 2]
     mp = 7400 * math.pi / 6 * 0.002 ** 3
     flow = (half[1] - rows[-1][1]) * mp / ((rows[-1][0] - half[0]) * dt)
-    return dict(static=n_static * s_static / t_static, discharge=psteps / t_dis, flow=flow, rss=rss / procs / n)
+    return dict(static=n_static * s_static / t_static, discharge=psteps / t_dis, flow=flow, rss=rss / n)
 
 
 def main():

@@ -61,10 +61,13 @@ constexpr Index kPrefetchLanes = 16;  // list pairs ahead
 // by the same operations (d^2 = (dx^2 + dy^2) + dz^2, no contraction), so the batch - and the
 // results - are bitwise the same. The scalar loop waited on the batch count of the previous pair
 // (its appends form one dependent chain) and stored ten values per listed pair, kept or not.
-template <bool Wet, int H, class Process>
-DEM_INLINE void rowLanes(PairBatch& b, const HotParticle* HP, const Index* nbr, std::uint8_t* act, double* hist,
-                         Index i, Index kb, Index ke, Index kEnd, const Vec3* F, const Vec3* T,
-                         Process& process) {
+// Cand: the row is one of the contact candidates' (contact_candidates.cpp): nbr[q] is the partner
+// and lpos[q] the pair's list position (its history and active flag), for q in [kb, ke); else
+// q is the list position itself.
+template <bool Wet, int H, bool Cand, class Process>
+DEM_INLINE void rowLanes(PairBatch& b, const HotParticle* HP, const Index* nbr, [[maybe_unused]] const Index* lpos,
+                         std::uint8_t* act, double* hist, Index i, Index kb, Index ke, Index kEnd, const Vec3* F,
+                         const Vec3* T, Process& process) {
     static_assert(sizeof(HotParticle) == 128, "the gathers index HotParticle in steps of 16 doubles");
     const double* base = HP[0].x.data();
     const HotParticle& hi = HP[i];
@@ -100,26 +103,37 @@ DEM_INLINE void rowLanes(PairBatch& b, const HotParticle* HP, const Index* nbr, 
         const __m512d rs = _mm512_add_pd(ri, rj);
         const __m512d ms = _mm512_add_pd(mi, mj);
         const __mmask8 touch = _mm512_mask_cmp_pd_mask(lm, d2, _mm512_mul_pd(rs, rs), _CMP_LT_OQ);
-        const __m128i a8 = _mm_maskz_loadu_epi8(lm, act + k);
-        const __mmask8 am = static_cast<__mmask8>(_mm_test_epi8_mask(a8, a8));
+        __mmask8 am;
+        __m256i kv;
+        if constexpr (Cand) {
+            kv = _mm256_maskz_loadu_epi32(lm, lpos + k);
+            unsigned a = 0;
+            for (int q = 0; q < cnt; ++q) a |= static_cast<unsigned>(act[lpos[k + q]] != 0) << q;
+            am = static_cast<__mmask8>(a);
+        } else {
+            kv = _mm256_add_epi32(_mm256_set1_epi32(k), iota);
+            const __m128i a8 = _mm_maskz_loadu_epi8(lm, act + k);
+            am = static_cast<__mmask8>(_mm_test_epi8_mask(a8, a8));
+        }
         const __mmask8 keepT = Wet ? static_cast<__mmask8>(touch | am) : touch;
         const __mmask8 keep = _mm512_mask_cmp_pd_mask(keepT, ms, zero, _CMP_NEQ_UQ);
         const int m = b.n;
-        _mm512_mask_compressstoreu_pd(b.dx + m, keep, dx);
-        _mm512_mask_compressstoreu_pd(b.dy + m, keep, dy);
-        _mm512_mask_compressstoreu_pd(b.dz + m, keep, dz);
-        _mm512_mask_compressstoreu_pd(b.d2 + m, keep, d2);
-        _mm512_mask_compressstoreu_pd(b.rs + m, keep, rs);
-        _mm512_mask_compressstoreu_pd(b.ms + m, keep, ms);
-        _mm512_mask_compressstoreu_pd(b.rr + m, keep, _mm512_mul_pd(ri, rj));
-        _mm256_mask_storeu_epi32(b.i + m, static_cast<__mmask8>((1u << __builtin_popcount(keep)) - 1u), iv);
-        _mm256_mask_compressstoreu_epi32(b.j + m, keep, jv);
-        _mm256_mask_compressstoreu_epi32(b.k + m, keep, _mm256_add_epi32(_mm256_set1_epi32(k), iota));
+        _mm512_storeu_pd(b.dx + m, _mm512_maskz_compress_pd(keep, dx));
+        _mm512_storeu_pd(b.dy + m, _mm512_maskz_compress_pd(keep, dy));
+        _mm512_storeu_pd(b.dz + m, _mm512_maskz_compress_pd(keep, dz));
+        _mm512_storeu_pd(b.d2 + m, _mm512_maskz_compress_pd(keep, d2));
+        _mm512_storeu_pd(b.rs + m, _mm512_maskz_compress_pd(keep, rs));
+        _mm512_storeu_pd(b.ms + m, _mm512_maskz_compress_pd(keep, ms));
+        _mm512_storeu_pd(b.rr + m, _mm512_maskz_compress_pd(keep, _mm512_mul_pd(ri, rj)));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), iv);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_maskz_compress_epi32(keep, jv));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.k + m), _mm256_maskz_compress_epi32(keep, kv));
         b.n = m + __builtin_popcount(keep);
         // separated (and no bridge): the history is dropped
         unsigned rel = static_cast<unsigned>(am & ~keepT & lm);
         while (rel) {
-            const Index kk = k + __builtin_ctz(rel);
+            Index kk = k + __builtin_ctz(rel);
+            if constexpr (Cand) kk = lpos[kk];
             rel &= rel - 1;
             act[kk] = 0;
             if constexpr (H > 0) std::fill(hist + kk * H, hist + kk * H + H, 0.0);
@@ -216,7 +230,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     };
     // A listed pair beyond contact that holds a bridge (or d rounded up to R_i + R_j): the slot's
     // force as Law::evaluate without contact; released when the slot no longer keeps it.
-    [[maybe_unused]] auto bridgedBeyondContact = [&](int m) {
+    [[maybe_unused]] auto bridgedBeyondContact = [&](int m, Vec3& Fi_, Vec3& Ti_) {
         if constexpr (A::enabled) {
             const Index i = b.i[m], j = b.j[m], k = b.k[m];
             const HotParticle& hi = HP[i];
@@ -241,7 +255,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             }
             act[k] = 1;
             if (pairEv && A::pending(g, h + HA)) pairEv->push_back(k);
-            addPairForce(g, cf, ci, cj, Fi, Ti, F[j], T[j]);
+            addPairForce(g, cf, ci, cj, Fi_, Ti_, F[j], T[j]);
         }
     };
     // A touching contact of a wet law whose dry force and torques (fc, ti, tj as the lanes give
@@ -277,6 +291,34 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     };
     auto process = [&]() {
         const int n = b.n;
+        // the open row's sums, the counters and the arrays in locals: the closure's copies would be
+        // reloaded and stored again after every store to a double (they might alias)
+        Index rowL = row;
+        Vec3 FiL = Fi, TiL = Ti;
+        long nclL = ncl;
+        double mrL = mr;
+        Vec3* const FL = F;
+        Vec3* const TL = T;
+        double* const histL = hist;
+        std::uint8_t* const actL = act;
+        auto openRow = [&](Index i) {
+            if (i == rowL) return;
+            if (rowL >= 0) {
+                FL[rowL] += FiL;
+                TL[rowL] += TiL;
+            }
+            FiL.setZero();
+            TiL.setZero();
+            rowL = i;
+        };
+        auto close = [&]() {
+            row = rowL;
+            Fi = FiL;
+            Ti = TiL;
+            ncl = nclL;
+            mr = mrL;
+            b.n = 0;
+        };
         // pass 2: square roots and the division, vectorisable (no loop-carried dependence)
         for (int m = 0; m < n; ++m) {
             const double d = std::sqrt(b.d2[m]);
@@ -326,7 +368,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 L.wjz[m] = hj.w.z();
                 L.ri[m] = hi.r;
                 L.rj[m] = hj.r;
-                const double* h = hist + static_cast<std::ptrdiff_t>(b.k[m]) * H;
+                const double* h = histL + static_cast<std::ptrdiff_t>(b.k[m]) * H;
                 L.h0[m] = h[0];
                 L.h1[m] = h[1];
                 L.h2[m] = h[2];
@@ -381,52 +423,49 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             }
             for (int m = 0; m < n; ++m) {
                 const Index i = b.i[m], j = b.j[m], k = b.k[m];
-                if (i != row) {
-                    flushRow();
-                    row = i;
-                }
+                openRow(i);
                 if constexpr (kBridgeLanes<Law>) {
                     if (bridgeLanes && !(b.delta[m] > 0.0)) {  // beyond contact (or d rounded up)
                         const int q = m;
                         if (!(B.vol[q] > 0.0)) {  // no bridge: apply() does not keep it
-                            releasePair<H>(act, hist, k);
+                            releasePair<H>(actL, histL, k);
                             continue;
                         }
-                        act[k] = 1;
+                        actL[k] = 1;
                         if (pairEv && -b.delta[m] >= B.sc[q]) pairEv->push_back(k);  // pending(): rupture
                         const Vec3 fc(B.fx[q], B.fy[q], B.fz[q]);
-                        Fi += fc;
-                        F[j] -= fc;
-                        Ti += Vec3(0.0 - B.qix[q], 0.0 - B.qiy[q], 0.0 - B.qiz[q]);
-                        T[j] -= Vec3(0.0 + B.qjx[q], 0.0 + B.qjy[q], 0.0 + B.qjz[q]);
+                        FiL += fc;
+                        FL[j] -= fc;
+                        TiL += Vec3(0.0 - B.qix[q], 0.0 - B.qiy[q], 0.0 - B.qiz[q]);
+                        TL[j] -= Vec3(0.0 + B.qjx[q], 0.0 + B.qjy[q], 0.0 + B.qjz[q]);
                         continue;
                     }
                 }
                 if constexpr (A::enabled) {
                     if (!(b.delta[m] > 0.0)) {  // a bridge beyond contact (or d rounded up to R_i + R_j)
-                        bridgedBeyondContact(m);
+                        bridgedBeyondContact(m, FiL, TiL);
                         continue;
                     }
                 }
                 if (!(b.delta[m] > 0.0)) {  // d rounded up to R_i + R_j: not touching (as evaluate)
-                    releasePair<H>(act, hist, k);
+                    releasePair<H>(actL, histL, k);
                     continue;
                 }
-                double* h = hist + static_cast<std::ptrdiff_t>(k) * H;
+                double* h = histL + static_cast<std::ptrdiff_t>(k) * H;
                 h[0] = L.h0[m];
                 h[1] = L.h1[m];
                 h[2] = L.h2[m];
-                act[k] = 1;
+                actL[k] = 1;
                 if constexpr (kBridgeLanes<Law>) {
                     if (bridgeLanes && B.vol[m] > 0.0) {  // a touching bridge: dry lane + bridge lane
                         const int q = m;
-                        Fi += Vec3(L.fx[m] + B.fx[q], L.fy[m] + B.fy[q], L.fz[m] + B.fz[q]);
-                        F[j] -= Vec3(L.fx[m] + B.fx[q], L.fy[m] + B.fy[q], L.fz[m] + B.fz[q]);
-                        Ti += Vec3(L.tix[m] - B.qix[q], L.tiy[m] - B.qiy[q], L.tiz[m] - B.qiz[q]);
-                        T[j] -= Vec3(L.tjx[m] + B.qjx[q], L.tjy[m] + B.qjy[q], L.tjz[m] + B.qjz[q]);
+                        FiL += Vec3(L.fx[m] + B.fx[q], L.fy[m] + B.fy[q], L.fz[m] + B.fz[q]);
+                        FL[j] -= Vec3(L.fx[m] + B.fx[q], L.fy[m] + B.fy[q], L.fz[m] + B.fz[q]);
+                        TiL += Vec3(L.tix[m] - B.qix[q], L.tiy[m] - B.qiy[q], L.tiz[m] - B.qiz[q]);
+                        TL[j] -= Vec3(L.tjx[m] + B.qjx[q], L.tjy[m] + B.qjy[q], L.tjz[m] + B.qjz[q]);
                         if (pairEv && -b.delta[m] >= B.sc[q]) pairEv->push_back(k);  // pending() (gap < 0: never)
-                        ++ncl;
-                        mr = std::max(mr, L.ratio[m]);
+                        ++nclL;
+                        mrL = std::max(mrL, L.ratio[m]);
                         continue;
                     }
                 }
@@ -434,42 +473,39 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
                     Vec3 ti(L.tix[m], L.tiy[m], L.tiz[m]), tj(L.tjx[m], L.tjy[m], L.tjz[m]);
                     wetContactAtLane(m, h, fc, ti, tj);
-                    Fi += fc;
-                    F[j] -= fc;
-                    Ti += ti;
-                    T[j] -= tj;
+                    FiL += fc;
+                    FL[j] -= fc;
+                    TiL += ti;
+                    TL[j] -= tj;
                 } else {
                     const Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
-                    Fi += fc;
-                    F[j] -= fc;
-                    Ti += Vec3(L.tix[m], L.tiy[m], L.tiz[m]);
-                    T[j] -= Vec3(L.tjx[m], L.tjy[m], L.tjz[m]);
+                    FiL += fc;
+                    FL[j] -= fc;
+                    TiL += Vec3(L.tix[m], L.tiy[m], L.tiz[m]);
+                    TL[j] -= Vec3(L.tjx[m], L.tjy[m], L.tjz[m]);
                 }
-                ++ncl;
-                mr = std::max(mr, L.ratio[m]);
+                ++nclL;
+                mrL = std::max(mrL, L.ratio[m]);
             }
-            b.n = 0;
+            close();
             return;
         }
         // pass 3: the slots, contact by contact in list order
         for (int m = 0; m < n; ++m) {
             const Index i = b.i[m], j = b.j[m], k = b.k[m];
-            if (i != row) {
-                flushRow();
-                row = i;
-            }
+            openRow(i);
             const HotParticle& hi = HP[i];
             const HotParticle& hj = HP[j];
             ContactGeometry g;
             g.delta = b.delta[m];
             if constexpr (A::enabled) {
                 if (!(g.delta > 0.0)) {  // a bridge beyond contact (or d rounded up to R_i + R_j)
-                    bridgedBeyondContact(m);
+                    bridgedBeyondContact(m, FiL, TiL);
                     continue;
                 }
             }
             if (!(g.delta > 0.0)) {  // d rounded up to R_i + R_j: not touching (as evaluate)
-                releasePair<H>(act, hist, k);
+                releasePair<H>(actL, histL, k);
                 continue;
             }
             g.n = Vec3(b.nx[m], b.ny[m], b.nz[m]);
@@ -485,19 +521,30 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
             ContactForce cf;
             double fe;
-            Law::evaluateTouching(g, c, hist + static_cast<std::ptrdiff_t>(k) * H, cf, fe);
-            act[k] = 1;
+            Law::evaluateTouching(g, c, histL + static_cast<std::ptrdiff_t>(k) * H, cf, fe);
+            actL[k] = 1;
             if constexpr (A::enabled) {
-                if (pairEv && A::pending(g, hist + static_cast<std::ptrdiff_t>(k) * H + HA)) pairEv->push_back(k);
+                if (pairEv && A::pending(g, histL + static_cast<std::ptrdiff_t>(k) * H + HA)) pairEv->push_back(k);
             }
-            addPairForce(g, cf, ci, cj, Fi, Ti, F[j], T[j]);
-            ++ncl;
-            mr = std::max(mr, g.delta / std::min(hi.r, hj.r));
+            addPairForce(g, cf, ci, cj, FiL, TiL, FL[j], TL[j]);
+            ++nclL;
+            mrL = std::max(mrL, g.delta / std::min(hi.r, hj.r));
         }
-        b.n = 0;
+        close();
     };
 
     // pass 1, over this thread's rows (static schedule: one contiguous chunk, in order)
+#if DEM_ROW_LANES
+    if (s.cand.on && s.cand.start.size() == p.size() + 1) {  // the contact candidates' rows
+        const Index* cs = s.cand.start.data();
+        const Index* cj = s.cand.j.data();
+        const Index* ck = s.cand.k.data();
+        const Index cEnd = cs[N];
+#pragma omp for schedule(static) nowait
+        for (Index i = 0; i < N; ++i)
+            if (cs[i] != cs[i + 1]) rowLanes<A::enabled, H, true>(b, HP, cj, ck, act, hist, i, cs[i], cs[i + 1], cEnd, F, T, process);
+    } else
+#endif
 #pragma omp for schedule(static) nowait
     for (Index i = 0; i < N; ++i) {
         const Index kb = start[i], ke = start[i + 1];
@@ -506,7 +553,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         const Vec3 xi = hi.x;
         const double Ri = hi.r;
 #if DEM_ROW_LANES
-        rowLanes<A::enabled, H>(b, HP, nbr, act, hist, i, kb, ke, kEnd, F, T, process);
+        rowLanes<A::enabled, H, false>(b, HP, nbr, nullptr, act, hist, i, kb, ke, kEnd, F, T, process);
         continue;
 #endif
         for (Index k = kb; k < ke; ++k) {
@@ -580,6 +627,9 @@ void forcesKernel(System::State& s) {
     const double* II = p.invInertia.data();
     const int* MAT = p.material.data();
     refreshHot(s);
+#if DEM_ROW_LANES
+    if (!s.cand.valid || s.cand.expired) buildContactCandidates(s);  // the pass 1 of the lanes scans them
+#endif
     const Index nNear = static_cast<Index>(s.wallNear.size());
     double maxRatio = 0.0;
     long nc = 0, nw = 0;

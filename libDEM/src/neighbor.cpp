@@ -186,6 +186,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring, const std::vector<
     s.wallHist.clear();
     if (!restoring) s.x0 = p.x;
     s.hotFresh = false;  // particles renumbered or removed
+    s.cand.valid = false;  // its positions index the old list
     s.forceInit = false;
     s.listN = N;
     s.needRebuild = false;

@@ -115,6 +115,22 @@ struct System::State {
     std::vector<Vec3> blockLo, blockHi;           // scratch of listStillValid
     std::vector<std::array<int, 3>> fastCells;    // cells of the fast particles
 
+    // Contact candidates (contact_candidates.cpp): the neighbour-list pairs that can touch before
+    // the candidates' next build, in the list's order - the pairs of a mobile particle, the active
+    // ones and those within `reach` of contact at the candidates' build. The force pass scans
+    // them instead of the whole list while `on`; no result depends on them.
+    struct ContactCandidates {
+        bool valid = false;    // built for the current neighbour list
+        bool on = false;       // in use (off: the scene moves too much for them to pay)
+        bool expired = false;  // a slow particle moved reach/2 since the build (System::step)
+        double reach = 0.0;    // gap below which a pair of slow particles is a candidate [m]
+        double mobileSpeed = 0.0;  // particles faster than this at the build are mobile [m/s]
+        long builds = 0, stepsSinceBuild = 0;
+        std::vector<Index> start, j, k;  // rows as the list's; partner and list position
+        std::vector<Vec3> x;             // positions at the build
+        std::vector<std::uint8_t> mobile;
+    } cand;
+
     // walls near particles (found at the build, within skin + range)
     static constexpr int maxWall = 8;
     std::vector<Index> wallNear;
@@ -231,6 +247,8 @@ void buildNeighbourListImpl(System::State& s, bool restoring,
 // Whether the list is still exact after a particle moved more than half the skin: the relative
 // displacements around the fast particles (list_validity.cpp).
 bool listStillValid(System::State& s);
+// Contact candidates (contact_candidates.cpp): rebuilt by the force pass when invalid or expired.
+void buildContactCandidates(System::State& s);
 void assignThreadBuffers(System::State& s);
 
 }  // namespace dem

@@ -42,6 +42,7 @@ TimeStepInfo System::timeStepInfo() const { return s_->tsInfo; }
 const std::vector<OutletRecord>& System::outletLog() const { return s_->outletLog; }
 long System::neighbourBuilds() const { return s_->builds; }
 long System::neighbourBuildsAvoided() const { return s_->buildsAvoided; }
+long System::contactCandidateBuilds() const { return s_->cand.builds; }
 std::size_t System::neighbourPairs() const { return s_->nbr.size(); }
 const std::string& System::lawName() const { return s_->lawName; }
 void System::invalidateNeighbours() { s_->needRebuild = true; }
@@ -405,13 +406,19 @@ void System::step(long n) {
         HotParticle* hot = s.hot.size() == p.size() ? s.hot.data() : nullptr;
         const bool initForce = nt == 1;
         const Vec3 grav = s.cfg.gravity;
+        // contact candidates in use: the largest displacement of a slow particle since their build
+        const bool cand = s.cand.on && s.cand.x.size() == p.size();
+        const Vec3* xc = s.cand.x.data();
+        const std::uint8_t* mobile = s.cand.mobile.data();
+        double maxc2 = 0.0;
         // velocity Verlet (the paper's eqs. 7-8): half kick, drift
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2)
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2, maxc2)
         for (Index i = 0; i < N; ++i) {
             p.v[i] += (hdt * p.invMass[i]) * p.f[i];
             p.omega[i] += (hdt * p.invInertia[i]) * p.torque[i];
             p.x[i] += dt * p.v[i];
             if (sameList) maxd2 = std::max(maxd2, (p.x[i] - s.x0[i]).squaredNorm());
+            if (cand) maxc2 = std::max(maxc2, mobile[i] ? 0.0 : (p.x[i] - xc[i]).squaredNorm());
             if (hot) fillHot(hot[i], p, i);
             if (initForce) {
                 p.f[i] = p.mass[i] * grav + p.fExt[i];
@@ -420,6 +427,14 @@ void System::step(long n) {
         }
         s.hotFresh = hot != nullptr;
         s.forceInit = initForce;
+        if (cand) {
+            ++s.cand.stepsSinceBuild;
+            // a margin of 1e-3 for the round-off of the bound (contact_candidates.cpp)
+            const double half = 0.4995 * s.cand.reach;
+            if (!(maxc2 < half * half)) s.cand.expired = true;
+        } else if (s.cand.on) {
+            s.cand.expired = true;  // particles appended: the list is rebuilt, and the candidates
+        }
         if (s.walls.size() > 0) {
             s.walls.advance(dt);
             double vw = 0.0;

@@ -12,6 +12,7 @@ struct BedOptions {
     std::string rolling = "epsd";
     std::string tangential = "hertzMindlin";
     long count = 300;
+    bool contactCandidates = true;
 };
 
 inline dem::System settlingBed(const BedOptions& o) {
@@ -23,6 +24,7 @@ inline dem::System settlingBed(const BedOptions& o) {
     cfg.sortEvery = o.sortEvery;
     cfg.model.rolling = o.rolling;
     cfg.model.tangential = o.tangential;
+    cfg.contactCandidates = o.contactCandidates;
     cfg.log = [](const std::string&) {};
     System sys(cfg);
     const int steel = sys.materials().add({"steel", 2.7e6, 0.3, 7400});

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cfenv>
+#include <cstring>
 #include <random>
 #include <map>
 #include <set>
@@ -136,6 +137,46 @@ TEST(Neighbours, SortEveryStepVersusNever) {
     EXPECT_GT(sa.neighbourBuilds(), 10 * sb.neighbourBuilds());
     EXPECT_GT(sa.diagnostics().contacts, 30);
     EXPECT_LT(worst, 1e-9);
+}
+
+// The contact candidates (contact_candidates.cpp) are a sub-list of the neighbour list that pass 1
+// of the force pass scans instead of the whole list; no result may depend on them. A bed poured
+// at 0.2 m/s settles (its particles become slow, the candidates come into use and expire and are
+// rebuilt many times), on one and two threads: positions, velocities and contact histories equal
+// those of the same run without candidates, bitwise.
+TEST(Neighbours, ContactCandidatesGiveTheWholeListsBits) {
+    for (int threads : {1, 2}) {
+        demtest::BedOptions a;
+        a.threads = threads;
+        demtest::BedOptions b = a;
+        b.contactCandidates = false;
+        System sa = demtest::settlingBed(a), sb = demtest::settlingBed(b);
+        long compared = 0;
+        for (int chunk = 0; chunk < 16; ++chunk) {
+            sa.step(500);
+            sb.step(500);
+            ASSERT_EQ(sa.size(), sb.size());
+            for (std::size_t i = 0; i < sa.size(); ++i) {
+                ASSERT_EQ(sa.particles().id[i], sb.particles().id[i]);
+                ASSERT_EQ(std::memcmp(sa.particles().x[i].data(), sb.particles().x[i].data(), 24), 0)
+                    << "threads " << threads << " step " << sa.stepCount() << " particle " << i;
+                ASSERT_EQ(std::memcmp(sa.particles().omega[i].data(), sb.particles().omega[i].data(), 24), 0);
+            }
+            const std::vector<ContactRecord> ca = sa.contacts(), cb = sb.contacts();
+            ASSERT_EQ(ca.size(), cb.size());
+            for (std::size_t c = 0; c < ca.size(); ++c) {
+                ASSERT_EQ(ca[c].id1, cb[c].id1);
+                ASSERT_EQ(ca[c].id2, cb[c].id2);
+                ASSERT_EQ(ca[c].history, cb[c].history);
+            }
+            compared += static_cast<long>(ca.size());
+        }
+        std::printf("threads %d: %ld candidate builds over %ld list builds, %ld contacts compared, %ld in contact now\n",
+                    threads, sa.contactCandidateBuilds(), sa.neighbourBuilds(), compared, sa.diagnostics().contacts);
+        EXPECT_EQ(sb.contactCandidateBuilds(), 0);
+        EXPECT_GT(sa.contactCandidateBuilds(), 20);  // in use, and rebuilt on expiry
+        EXPECT_GT(sa.diagnostics().contacts, 300);
+    }
 }
 
 // The relative rebuild test (list_validity.cpp): a cloud that moves as one (2 m/s, spread 1 %)

@@ -43,10 +43,11 @@ System twoSpheres(const std::string& capillary, double gap, bool viscous, double
 
 // Scene: a box with a floor, poured wet particles; outlets are added by the tests.
 System wetScene(int threads, long count, double w, const std::string& capillary = "willett",
-                const std::string& split = "asContributed", double skin = 0.0) {
+                const std::string& split = "asContributed", double skin = 0.0, bool candidates = true) {
     using namespace dem;
     SystemConfig cfg;
     cfg.skin = skin;
+    cfg.contactCandidates = candidates;
     cfg.threads = threads;
     cfg.minParticlesPerThread = 0;
     cfg.model = {"hertz", "hertzMindlin", "epsd", "liquidBridge"};
@@ -317,6 +318,33 @@ TEST(WetContact, OneAndTwoThreadsAgree) {
     EXPECT_EQ(da.bridges, db.bridges);
     EXPECT_GT(da.formations, 0);
     EXPECT_LT(rel(a.liquidBalance().film, b.liquidBalance().film), 1e-12);
+}
+
+// The contact candidates (contact_candidates.cpp) keep every active pair, so a bridge stretched
+// beyond contact stays in pass 1: a wet bed settling with bridges forming and rupturing gives the
+// bits of the run without candidates (positions, films, bridge counts).
+TEST(WetContact, ContactCandidatesGiveTheWholeListsBits) {
+    System a = wetScene(1, 300, 0.1, "willett", "asContributed", 0.6e-3), b = wetScene(1, 300, 0.1, "willett", "asContributed", 0.6e-3, false);
+    for (int chunk = 0; chunk < 12; ++chunk) {
+        a.step(1000);
+        b.step(1000);
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            ASSERT_EQ(std::memcmp(a.particles().x[i].data(), b.particles().x[i].data(), 24), 0)
+                << "step " << a.stepCount() << " particle " << i;
+            ASSERT_EQ(a.particles().liquid[i], b.particles().liquid[i]);
+        }
+    }
+    const WetDiagnostics da = a.wetDiagnostics(), db = b.wetDiagnostics();
+    std::printf("candidates: %ld builds; formations %ld / %ld, ruptures %ld / %ld, bridges %ld / %ld\n",
+                a.contactCandidateBuilds(), da.formations, db.formations, da.ruptures, db.ruptures, da.bridges,
+                db.bridges);
+    EXPECT_GT(a.contactCandidateBuilds(), 10);
+    EXPECT_EQ(b.contactCandidateBuilds(), 0);
+    EXPECT_GT(da.ruptures, 0);
+    EXPECT_EQ(da.formations, db.formations);
+    EXPECT_EQ(da.ruptures, db.ruptures);
+    EXPECT_EQ(da.bridges, db.bridges);
 }
 
 // Runs make() for `before` steps, checkpoints, runs `after` more; restores a fresh make() from the

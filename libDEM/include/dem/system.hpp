@@ -84,6 +84,8 @@ struct SystemConfig {
     double skin = 0.0;                // Verlet skin [m]; 0: 0.4 x smallest radius
     int sortEvery = 10;               // spatial sort at every n-th neighbour-list build (0: never)
     bool relativeRebuild = true;      // rebuild on relative displacements (list_validity.cpp); false: max |dx| > skin/2
+    bool contactCandidates = true;    // the force pass scans only the list pairs that can touch before the
+                                      // candidates' next build (contact_candidates.cpp; the same results)
     double maxOverlapRatio = 0.5;     // guard: stop when delta / min(R_i, R_j) exceeds this
     int threads = 0;                  // OpenMP threads; 0: omp_get_max_threads()
     int minParticlesPerThread = 2000; // use fewer threads on small scenes (thread start-up and barriers cost more)
@@ -210,6 +212,7 @@ public:
     std::vector<NetworkContact> contactNetwork(const Region* within = nullptr) const;
     long neighbourBuilds() const;
     long neighbourBuildsAvoided() const;  // steps past half the skin on which the list was still exact
+    long contactCandidateBuilds() const;  // builds of the contact candidates in use (SystemConfig::contactCandidates)
     std::size_t neighbourPairs() const;
     const std::string& lawName() const;
 
