@@ -202,15 +202,26 @@ struct KernelSet {
     void (*network)(const System::State&, const Region*, std::vector<NetworkContact>&);
 };
 
+// The SoA arrays that the packed gather array copies, as raw pointers (a loop that reads them
+// through the vectors reloads every array's address after each store it makes).
+struct HotSource {
+    const Vec3 *x, *v, *w;
+    const double *r, *invM, *invI;
+    const int* mat;
+    explicit HotSource(const Particles& p)
+        : x(p.x.data()), v(p.v.data()), w(p.omega.data()), r(p.radius.data()), invM(p.invMass.data()),
+          invI(p.invInertia.data()), mat(p.material.data()) {}
+};
+
 // Particle i's entry of the packed gather array, from the SoA state.
-inline void fillHot(HotParticle& h, const Particles& p, Index i) {
+inline void fillHot(HotParticle& h, const HotSource& p, Index i) {
     h.x = p.x[i];
-    h.r = p.radius[i];
+    h.r = p.r[i];
     h.v = p.v[i];
-    h.invM = p.invMass[i];
-    h.w = p.omega[i];
-    h.invI = p.invInertia[i];
-    h.mat = p.material[i];
+    h.invM = p.invM[i];
+    h.w = p.w[i];
+    h.invI = p.invI[i];
+    h.mat = p.mat[i];
 }
 
 // Copies the SoA state into the packed gather array (parallel), unless the drift of this step
@@ -221,8 +232,9 @@ inline void refreshHot(System::State& s) {
     if (s.hotFresh && s.hot.size() == p.size()) return;
     if (s.hot.size() != p.size()) s.hot.resize(p.size());
     HotParticle* h = s.hot.data();
-#pragma omp parallel for num_threads(s.nThreads) schedule(static)
-    for (Index i = 0; i < N; ++i) fillHot(h[i], p, i);
+    const HotSource src(p);
+#pragma omp parallel for num_threads(s.nThreads) schedule(static) firstprivate(h, src)
+    for (Index i = 0; i < N; ++i) fillHot(h[i], src, i);
 }
 
 // Looks up the kernel for a model choice; throws InputError listing valid names.

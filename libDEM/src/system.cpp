@@ -411,18 +411,33 @@ void System::step(long n) {
         const Vec3* xc = s.cand.x.data();
         const std::uint8_t* mobile = s.cand.mobile.data();
         double maxc2 = 0.0;
+        // the arrays as raw pointers, private to each thread: through the vectors the loop reloaded
+        // every array's address after each store
+        Vec3* X = p.x.data();
+        Vec3* V = p.v.data();
+        Vec3* W = p.omega.data();
+        Vec3* F = p.f.data();
+        Vec3* T = p.torque.data();
+        const Vec3* X0 = sameList ? s.x0.data() : nullptr;
+        const Vec3* FE = p.fExt.data();
+        const Vec3* TE = p.torqueExt.data();
+        const double* M = p.mass.data();
+        const double* IM = p.invMass.data();
+        const double* II = p.invInertia.data();
+        const HotSource src(p);
         // velocity Verlet (the paper's eqs. 7-8): half kick, drift
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2, maxc2)
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2, maxc2) \
+    firstprivate(X, V, W, F, T, X0, FE, TE, M, IM, II, xc, mobile, hot, src)
         for (Index i = 0; i < N; ++i) {
-            p.v[i] += (hdt * p.invMass[i]) * p.f[i];
-            p.omega[i] += (hdt * p.invInertia[i]) * p.torque[i];
-            p.x[i] += dt * p.v[i];
-            if (sameList) maxd2 = std::max(maxd2, (p.x[i] - s.x0[i]).squaredNorm());
-            if (cand) maxc2 = std::max(maxc2, mobile[i] ? 0.0 : (p.x[i] - xc[i]).squaredNorm());
-            if (hot) fillHot(hot[i], p, i);
+            V[i] += (hdt * IM[i]) * F[i];
+            W[i] += (hdt * II[i]) * T[i];
+            X[i] += dt * V[i];
+            if (sameList) maxd2 = std::max(maxd2, (X[i] - X0[i]).squaredNorm());
+            if (cand) maxc2 = std::max(maxc2, mobile[i] ? 0.0 : (X[i] - xc[i]).squaredNorm());
+            if (hot) fillHot(hot[i], src, i);
             if (initForce) {
-                p.f[i] = p.mass[i] * grav + p.fExt[i];
-                p.torque[i] = p.torqueExt[i];
+                F[i] = M[i] * grav + FE[i];
+                T[i] = TE[i];
             }
         }
         s.hotFresh = hot != nullptr;
@@ -490,11 +505,18 @@ void System::step(long n) {
         // second half kick
         const Index N2 = static_cast<Index>(p.size());
         int bad = 0;
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(+ : bad)
+        X = p.x.data();  // the list build may have reordered or resized the arrays
+        V = p.v.data();
+        W = p.omega.data();
+        F = p.f.data();
+        T = p.torque.data();
+        IM = p.invMass.data();
+        II = p.invInertia.data();
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(+ : bad) firstprivate(X, V, W, F, T, IM, II)
         for (Index i = 0; i < N2; ++i) {
-            p.v[i] += (hdt * p.invMass[i]) * p.f[i];
-            p.omega[i] += (hdt * p.invInertia[i]) * p.torque[i];
-            if (!std::isfinite(p.v[i].x() + p.v[i].y() + p.v[i].z() + p.x[i].x() + p.x[i].y() + p.x[i].z())) ++bad;
+            V[i] += (hdt * IM[i]) * F[i];
+            W[i] += (hdt * II[i]) * T[i];
+            if (!std::isfinite(V[i].x() + V[i].y() + V[i].z() + X[i].x() + X[i].y() + X[i].z())) ++bad;
         }
         s.time += dt;
         ++s.step;
