@@ -46,8 +46,8 @@ void buildContactCandidates(System::State& s) {
     if (expiredEarly || !s.cfg.contactCandidates || N == 0 || s.start.size() != p.size() + 1 || !(s.dt > 0.0))
         return;
     c.reach = kReachOfSkin * s.skin;
-    c.mobileSpeed = c.reach / (2.0 * kLife * s.dt);
-    const double v2 = c.mobileSpeed * c.mobileSpeed;
+    const double mobileSpeed = c.reach / (2.0 * kLife * s.dt);  // faster at the build: mobile
+    const double v2 = mobileSpeed * mobileSpeed;
     c.x.assign(p.x.begin(), p.x.end());
     c.mobile.resize(p.size());
     for (Index i = 0; i < N; ++i) c.mobile[i] = p.v[i].squaredNorm() > v2;

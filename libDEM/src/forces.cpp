@@ -176,6 +176,19 @@ DEM_INLINE void releasePair(std::uint8_t* act, double* hist, Index k) {
     }
 }
 
+// A contact of row `next` comes: the open row's sums go into its force and torque, and the sums
+// restart for `next` (next = -1: the last row closed).
+DEM_INLINE void switchRow(Vec3* F, Vec3* T, Index& row, Vec3& Fi, Vec3& Ti, Index next) {
+    if (next == row) return;
+    if (row >= 0) {
+        F[row] += Fi;
+        T[row] += Ti;
+    }
+    Fi.setZero();
+    Ti.setZero();
+    row = next;
+}
+
 // The pair's force and torque: on j at once, on i into its row's sums.
 DEM_INLINE void addPairForce(const ContactGeometry& g, const ContactForce& cf, double ci, double cj, Vec3& Fi,
                              Vec3& Ti, Vec3& Fj, Vec3& Tj) {
@@ -220,14 +233,6 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     double mr = maxRatio;
     const Index kEnd = start[N];
 
-    auto flushRow = [&]() {
-        if (row >= 0) {
-            F[row] += Fi;
-            T[row] += Ti;
-        }
-        Fi.setZero();
-        Ti.setZero();
-    };
     // A listed pair beyond contact that holds a bridge (or d rounded up to R_i + R_j): the slot's
     // force as Law::evaluate without contact; released when the slot no longer keeps it.
     [[maybe_unused]] auto bridgedBeyondContact = [&](int m, Vec3& Fi_, Vec3& Ti_) {
@@ -301,16 +306,6 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         Vec3* const TL = T;
         double* const histL = hist;
         std::uint8_t* const actL = act;
-        auto openRow = [&](Index i) {
-            if (i == rowL) return;
-            if (rowL >= 0) {
-                FL[rowL] += FiL;
-                TL[rowL] += TiL;
-            }
-            FiL.setZero();
-            TiL.setZero();
-            rowL = i;
-        };
         auto close = [&]() {
             row = rowL;
             Fi = FiL;
@@ -423,7 +418,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             }
             for (int m = 0; m < n; ++m) {
                 const Index i = b.i[m], j = b.j[m], k = b.k[m];
-                openRow(i);
+                switchRow(FL, TL, rowL, FiL, TiL, i);
                 if constexpr (kBridgeLanes<Law>) {
                     if (bridgeLanes && !(b.delta[m] > 0.0)) {  // beyond contact (or d rounded up)
                         const int q = m;
@@ -493,7 +488,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         // pass 3: the slots, contact by contact in list order
         for (int m = 0; m < n; ++m) {
             const Index i = b.i[m], j = b.j[m], k = b.k[m];
-            openRow(i);
+            switchRow(FL, TL, rowL, FiL, TiL, i);
             const HotParticle& hi = HP[i];
             const HotParticle& hj = HP[j];
             ContactGeometry g;
@@ -601,7 +596,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         }
     }
     process();
-    flushRow();
+    switchRow(F, T, row, Fi, Ti, -1);
     nc += ncl;
     maxRatio = mr;
 #pragma omp barrier

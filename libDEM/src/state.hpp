@@ -124,7 +124,6 @@ struct System::State {
         bool on = false;       // in use (off: the scene moves too much for them to pay)
         bool expired = false;  // a slow particle moved reach/2 since the build (System::step)
         double reach = 0.0;    // gap below which a pair of slow particles is a candidate [m]
-        double mobileSpeed = 0.0;  // particles faster than this at the build are mobile [m/s]
         long builds = 0, stepsSinceBuild = 0;
         std::vector<Index> start, j, k;  // rows as the list's; partner and list position
         std::vector<Vec3> x;             // positions at the build

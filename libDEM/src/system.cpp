@@ -448,7 +448,7 @@ void System::step(long n) {
             const double half = 0.4995 * s.cand.reach;
             if (!(maxc2 < half * half)) s.cand.expired = true;
         } else if (s.cand.on) {
-            s.cand.expired = true;  // particles appended: the list is rebuilt, and the candidates
+            s.cand.expired = true;  // particles appended: the candidates no longer match the arrays
         }
         if (s.walls.size() > 0) {
             s.walls.advance(dt);
