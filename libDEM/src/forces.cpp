@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 namespace dem {
@@ -698,10 +699,14 @@ void forcesKernel(System::State& s) {
             }
             const bool bridged = bridgeReach > 0.0;
             const double room = s.wallClear[q] - wallDisp;  // what the particle may still travel
-            if (X0 && room > 0.0 && (X[i] - X0[i]).squaredNorm() < room * room && !bridged) {
+            const double moved2 = X0 ? (X[i] - X0[i]).squaredNorm() : 0.0;
+            if (X0 && room > 0.0 && moved2 < room * room && !bridged) {
                 s.wallCount[q] = 0;  // cannot touch yet: no query
                 continue;
             }
+            // how far the particle and the walls may have moved since its wall cache was gathered:
+            // the queries skip the cached triangles that cannot be within their reach
+            const double travel = X0 ? std::sqrt(moved2) + wallDisp : std::numeric_limits<double>::infinity();
             buf.clear();
             // the reach beyond contact is needed for a particle's wall bridges only: without one, a
             // point beyond contact neither forms a bridge (that needs contact) nor keeps a history
@@ -713,7 +718,7 @@ void forcesKernel(System::State& s) {
             WallKey* keys = &s.wallKeys[static_cast<std::size_t>(q) * MW];
             double* wh = H > 0 ? &s.wallHist[static_cast<std::size_t>(q) * MW * H] : nullptr;
             const int oldCount = s.wallCount[q];
-            s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf);
+            s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf, travel);
             if constexpr (A::enabled) {
                 // Most bridged particles touch the features of all their bridges (96 % of these
                 // queries in the wet hopper): then the query within R (the dry one, a quarter of the
@@ -733,7 +738,7 @@ void forcesKernel(System::State& s) {
                 if (!all) {
                     buf.clear();
                     s.walls.queryNear(X[i], Ri, std::min(bridgeReach, s.wallRange[MAT[i]]), s.wallItems.data() + it0,
-                                      nItems, buf);
+                                      nItems, buf, travel);
                 }
             }
             WallKey newKeys[MW];

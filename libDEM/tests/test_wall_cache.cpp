@@ -41,7 +41,7 @@ TEST(WallCache, QueryNearOverTheCacheEqualsTheFullQuery) {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const double R = 1e-3, margin = 0.2e-3;
-    long points = 0, behindPlane = 0;
+    long points = 0, behindPlane = 0, skippable = 0;
     for (int trial = 0; trial < 20000; ++trial) {
         // centres near the walls: on a random wall point, pushed off by -R..+2R
         Vec3 c(0.045 * u(rng), 0.045 * u(rng), 0.05 + 0.06 * u(rng));
@@ -54,19 +54,27 @@ TEST(WallCache, QueryNearOverTheCacheEqualsTheFullQuery) {
             std::vector<WallNearItem> cache;
             w.gatherNear(c, R + range + margin, cache);
             const Vec3 moved = c + margin * (1.0 - 1e-9) * Vec3(u(rng), u(rng), u(rng)).normalized() * std::abs(u(rng));
-            std::vector<WallContactPoint> full, near;
+            std::vector<WallContactPoint> full, near, nearSkipping;
             w.query(moved, R, range, full);
             w.queryNear(moved, R, range, cache.data(), static_cast<int>(cache.size()), near);
+            // the same with the travel since the gather known: triangles farther than the reach
+            // plus the travel from the gathering centre are skipped without their test
+            const double travel = (moved - c).norm();
+            w.queryNear(moved, R, range, cache.data(), static_cast<int>(cache.size()), nearSkipping, travel);
             ASSERT_EQ(full.size(), near.size()) << "trial " << trial;
+            ASSERT_EQ(full.size(), nearSkipping.size()) << "trial " << trial;
             for (std::size_t k = 0; k < full.size(); ++k) {
                 EXPECT_TRUE(samePoint(full[k], near[k])) << "trial " << trial << " point " << k;
+                EXPECT_TRUE(samePoint(full[k], nearSkipping[k])) << "trial " << trial << " point " << k;
                 behindPlane += full[k].wall == 1 && full[k].distance < 0.0;
             }
+            for (const WallNearItem& it : cache) skippable += it.tri >= 0 && it.distance >= R + range + travel;
             points += static_cast<long>(full.size());
         }
     }
     EXPECT_GT(points, 10000);
     EXPECT_GT(behindPlane, 10);  // centres behind the plane (overlap > R) are covered
+    EXPECT_GT(skippable, 1000);  // the skip by distance is exercised (3025 items)
 }
 
 TEST(WallCache, AWallSwitchedOffIsNotGathered) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
@@ -391,25 +392,37 @@ void MeshWall::query(const Vec3& c, double reach, int wallId, int material, cons
     resolve(c, cand, wallId, material, velocity, out);
 }
 
-double MeshWall::trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const {
-    const std::size_t first = out.size();
+double MeshWall::trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out,
+                               std::vector<double>* distances) const {
+    thread_local std::vector<std::pair<std::int32_t, double>> found;
+    found.clear();
     double d2min = std::numeric_limits<double>::infinity();
     forEachGridTriangle(c, reach, [&](std::int32_t t) {
         Candidate cd;
         if (nearTriangle(c, reach, t, cd)) {
-            out.push_back(t);
+            found.emplace_back(t, cd.dist2);
             d2min = std::min(d2min, cd.dist2);
         }
     });
-    std::sort(out.begin() + std::ptrdiff_t(first), out.end());
+    std::sort(found.begin(), found.end());
+    for (const auto& f : found) {
+        out.push_back(f.first);
+        if (distances) distances->push_back(std::sqrt(f.second));
+    }
     return std::sqrt(d2min);
 }
 
 void MeshWall::queryListed(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
-                           const WallNearItem* items, int count, std::vector<WallContactPoint>& out) const {
+                           const WallNearItem* items, int count, std::vector<WallContactPoint>& out,
+                           double travel) const {
     thread_local std::vector<Candidate> cand;
     cand.clear();
+    // nearTriangle rejects a distance >= reach; the current distance is >= the item's less the
+    // travel (the item's is rounded down), so the skip changes no result. The margin (1e-9 of the
+    // reach) covers the round-off of the travel and of the distances, ~1e-16 of the coordinates.
+    const double skipFrom = reach * (1.0 + 1e-9) + travel;
     for (int m = 0; m < count; ++m) {
+        if (items[m].distance >= skipFrom) continue;
         Candidate cd;
         if (nearTriangle(c, reach, items[m].tri, cd)) cand.push_back(cd);
     }

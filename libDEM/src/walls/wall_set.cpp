@@ -372,6 +372,7 @@ void WallSet::query(const Vec3& c, double r, double range, std::vector<WallConta
 double WallSet::gatherNear(const Vec3& c, double reach, std::vector<WallNearItem>& out) const {
     thread_local std::vector<WallContactPoint> probe;
     thread_local std::vector<std::int32_t> tris;
+    thread_local std::vector<double> dist;
     double nearest = std::numeric_limits<double>::infinity();
     const int n = size();
     for (int id = 0; id < n; ++id) {
@@ -380,8 +381,14 @@ double WallSet::gatherNear(const Vec3& c, double reach, std::vector<WallNearItem
         const Vec3 cb = c - w.displacement;
         if (w.type == WallType::TriangleMesh) {
             tris.clear();
-            nearest = std::min(nearest, impl_->meshes[std::size_t(w.mesh)]->trianglesNear(cb, reach, tris));
-            for (const std::int32_t t : tris) out.push_back({id, t});
+            dist.clear();
+            nearest = std::min(nearest, impl_->meshes[std::size_t(w.mesh)]->trianglesNear(cb, reach, tris, &dist));
+            for (std::size_t k = 0; k < tris.size(); ++k) {
+                // rounded down: the item's distance is a lower bound
+                float d = static_cast<float>(dist[k]);
+                if (static_cast<double>(d) > dist[k]) d = std::nextafter(d, 0.0f);
+                out.push_back({id, tris[k], d});
+            }
             continue;
         }
         // r = reach: also a centre up to reach behind a plane (a one-sided wall) is in the cache
@@ -395,7 +402,7 @@ double WallSet::gatherNear(const Vec3& c, double reach, std::vector<WallNearItem
 }
 
 void WallSet::queryNear(const Vec3& c, double r, double range, const WallNearItem* items, int count,
-                        std::vector<WallContactPoint>& out) const {
+                        std::vector<WallContactPoint>& out, double travel) const {
     const double reach = r + std::max(range, 0.0);
     for (int m = 0; m < count;) {
         const int id = items[m].wall;
@@ -407,7 +414,7 @@ void WallSet::queryNear(const Vec3& c, double r, double range, const WallNearIte
             const Vec3 cb = c - w.displacement;
             if (w.type == WallType::TriangleMesh)
                 impl_->meshes[std::size_t(w.mesh)]->queryListed(cb, reach, id, w.material, w.velocity, items + m,
-                                                                e - m, out);
+                                                                e - m, out, travel);
             else
                 queryAnalytic(w, id, cb, r, reach, out);
             toWorldFrame(w, out, first);

@@ -38,14 +38,18 @@ public:
     void query(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
                std::vector<WallContactPoint>& out) const;
 
-    // The triangles whose closest point to c is within reach, sorted by index (appended to out);
-    // returns the distance to the nearest of them (infinity if none).
-    double trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const;
+    // The triangles whose closest point to c is within reach, sorted by index (appended to out,
+    // and their distances from c to `distances` if given); returns the distance to the nearest of
+    // them (infinity if none).
+    double trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out,
+                         std::vector<double>* distances = nullptr) const;
     // query() over the listed triangles only (items[0..count).tri, entries of this wall's part of a
     // WallSet near-wall cache), without the grid: the same contacts as query() when the list holds
-    // every triangle within reach (a list from trianglesNear() with a larger reach).
+    // every triangle within reach (a list from trianglesNear() with a larger reach). An item whose
+    // distance (at the centre it was gathered at) less `travel` is not below reach is skipped.
     void queryListed(const Vec3& c, double reach, int wallId, int material, const Vec3& velocity,
-                     const WallNearItem* items, int count, std::vector<WallContactPoint>& out) const;
+                     const WallNearItem* items, int count, std::vector<WallContactPoint>& out,
+                     double travel) const;
 
     bool featuresAdjacent(std::uint64_t a, std::uint64_t b) const;
 

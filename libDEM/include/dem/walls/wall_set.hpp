@@ -43,6 +43,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <limits>
 #include <vector>
 
 namespace dem {
@@ -72,10 +73,14 @@ struct WallContactPoint {
 };
 
 // One entry of a particle's near-wall cache: a wall, and for a triangle mesh one of its triangles
-// (tri = -1 for an analytic wall).
+// (tri = -1 for an analytic wall), with a lower bound of the triangle's distance from the centre
+// the cache was gathered at (rounded down to a float; 0 for an analytic wall). A query from a
+// centre that has moved by at most `travel` since then skips the triangle when distance - travel
+// is beyond its reach: by the triangle inequality the triangle cannot be within reach.
 struct WallNearItem {
     int wall;
     std::int32_t tri;
+    float distance = 0.0f;
 };
 
 enum class WallType { Plane, Cylinder, ConeFrustum, Disc, TriangleMesh };
@@ -159,8 +164,11 @@ public:
     // points as query() as long as every wall point within r + range is in it (the cache's reach
     // covers the travel allowed until the next build; switching a wall on forces a build).
     double gatherNear(const Vec3& c, double reach, std::vector<WallNearItem>& out) const;
+    // travel: how far c and the walls may have moved since the cache was gathered (an upper
+    // bound; infinity: unknown, no triangle skipped by its distance).
     void queryNear(const Vec3& c, double r, double range, const WallNearItem* items, int count,
-                   std::vector<WallContactPoint>& out) const;
+                   std::vector<WallContactPoint>& out,
+                   double travel = std::numeric_limits<double>::infinity()) const;
 
     // Triangulated surface of `wall` at its current position, appended to the
     // arrays (triangle indices refer to `vertices`, offset included).
