@@ -392,6 +392,13 @@ void System::step(long n) {
     State& s = *s_;
     if (!s.isSetup) setup();
     Particles& p = s.p;
+    // The second half kick of step k and the first of step k + 1 use the same forces, so within
+    // one call the first is deferred into the next step's kick-and-drift loop: one pass over the
+    // particle arrays less per step, the same operations in the same order (the same bits). Not
+    // across a call's end, an inserter's step (it changes the arrays in between) or an overlap
+    // beyond the bound (the guard reports the state of the step that had it). A particle that is
+    // NaN/Inf after the deferred kick is reported by the guard after that loop.
+    bool kickDeferred = false;
     for (long it = 0; it < n; ++it) {
         if (!s.inserters.empty()) runInserters(*this, s);
         const double dt = s.dt;
@@ -425,10 +432,17 @@ void System::step(long n) {
         const double* IM = p.invMass.data();
         const double* II = p.invInertia.data();
         const HotSource src(p);
+        const bool kick2 = kickDeferred;  // the previous step's second half kick comes first
+        int badKick = 0;
         // velocity Verlet (the paper's eqs. 7-8): half kick, drift
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2, maxc2) \
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2, maxc2) reduction(+ : badKick) \
     firstprivate(X, V, W, F, T, X0, FE, TE, M, IM, II, xc, mobile, hot, src)
         for (Index i = 0; i < N; ++i) {
+            if (kick2) {
+                V[i] += (hdt * IM[i]) * F[i];
+                W[i] += (hdt * II[i]) * T[i];
+                if (!std::isfinite(V[i].x() + V[i].y() + V[i].z() + X[i].x() + X[i].y() + X[i].z())) ++badKick;
+            }
             V[i] += (hdt * IM[i]) * F[i];
             W[i] += (hdt * II[i]) * T[i];
             X[i] += dt * V[i];
@@ -442,6 +456,8 @@ void System::step(long n) {
         }
         s.hotFresh = hot != nullptr;
         s.forceInit = initForce;
+        kickDeferred = false;
+        if (badKick) guard(s, true);
         if (cand) {
             ++s.cand.stepsSinceBuild;
             // a margin of 1e-3 for the round-off of the bound (contact_candidates.cpp)
@@ -502,7 +518,15 @@ void System::step(long n) {
         if (s.wet && s.toRemove.empty()) s.wet->detached = 0;
         s.kernel->forces(s);
         if (s.wet) wetPostForces(s);  // bridge formation and rupture, serial, in list order
-        // second half kick
+        // second half kick, deferred into the next step's first loop when it may be
+        const bool insertersDone = std::all_of(s.inserters.begin(), s.inserters.end(),
+                                               [](const InserterState& ins) { return ins.done; });
+        if (it + 1 < n && insertersDone && !(s.maxOverlapRatio > s.cfg.maxOverlapRatio)) {
+            kickDeferred = true;
+            s.time += dt;
+            ++s.step;
+            continue;
+        }
         const Index N2 = static_cast<Index>(p.size());
         int bad = 0;
         X = p.x.data();  // the list build may have reordered or resized the arrays

@@ -50,3 +50,25 @@ TEST(Threads, OneAndTwoThreadsAgreeToRoundOff) {
     EXPECT_LT(d, 1e-9);  // measured 2e-12 - 2e-11 depending on build details (chaotic growth)
     EXPECT_GT(a.diagnostics().contacts, 30);
 }
+
+// step(n) defers each step's second half kick into the next step's kick-and-drift loop (the same
+// operations in the same order); n calls of step(1) do not. Both give the same bits, on 1 and 2
+// threads, for a settling bed with contacts and list builds.
+TEST(Threads, StepNEqualsNSingleStepsBitwise) {
+    for (const int threads : {1, 2}) {
+        demtest::BedOptions o;
+        o.threads = threads;
+        o.count = 150;
+        System a = demtest::settlingBed(o), b = demtest::settlingBed(o);
+        a.step(3200);
+        for (int k = 0; k < 3200; ++k) b.step(1);
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_GT(a.diagnostics().contacts, 30);
+        EXPECT_EQ(a.time(), b.time());
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            EXPECT_EQ(std::memcmp(a.particles().x[i].data(), b.particles().x[i].data(), 24), 0) << threads;
+            EXPECT_EQ(std::memcmp(a.particles().v[i].data(), b.particles().v[i].data(), 24), 0) << threads;
+            EXPECT_EQ(std::memcmp(a.particles().omega[i].data(), b.particles().omega[i].data(), 24), 0) << threads;
+        }
+    }
+}
