@@ -386,6 +386,16 @@ void guard(System::State& s, bool bad) {
     }
 }
 
+// The second half kick of the velocity Verlet step (eqs. 7-8) for particle i; returns 1 if its state
+// is then NaN/Inf (the guard's test). Called by the kick loop and, deferred, by the next step's
+// kick-and-drift loop: one expression for both, so the deferral keeps the bits.
+inline int secondHalfKick(Vec3* V, Vec3* W, const Vec3* X, const Vec3* F, const Vec3* T, const double* IM,
+                          const double* II, double hdt, Index i) {
+    V[i] += (hdt * IM[i]) * F[i];
+    W[i] += (hdt * II[i]) * T[i];
+    return std::isfinite(V[i].x() + V[i].y() + V[i].z() + X[i].x() + X[i].y() + X[i].z()) ? 0 : 1;
+}
+
 }  // namespace
 
 void System::step(long n) {
@@ -438,11 +448,7 @@ void System::step(long n) {
 #pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2, maxc2) reduction(+ : badKick) \
     firstprivate(X, V, W, F, T, X0, FE, TE, M, IM, II, xc, mobile, hot, src)
         for (Index i = 0; i < N; ++i) {
-            if (kick2) {
-                V[i] += (hdt * IM[i]) * F[i];
-                W[i] += (hdt * II[i]) * T[i];
-                if (!std::isfinite(V[i].x() + V[i].y() + V[i].z() + X[i].x() + X[i].y() + X[i].z())) ++badKick;
-            }
+            if (kick2) badKick += secondHalfKick(V, W, X, F, T, IM, II, hdt, i);
             V[i] += (hdt * IM[i]) * F[i];
             W[i] += (hdt * II[i]) * T[i];
             X[i] += dt * V[i];
@@ -456,7 +462,6 @@ void System::step(long n) {
         }
         s.hotFresh = hot != nullptr;
         s.forceInit = initForce;
-        kickDeferred = false;
         if (badKick) guard(s, true);
         if (cand) {
             ++s.cand.stepsSinceBuild;
@@ -521,30 +526,23 @@ void System::step(long n) {
         // second half kick, deferred into the next step's first loop when it may be
         const bool insertersDone = std::all_of(s.inserters.begin(), s.inserters.end(),
                                                [](const InserterState& ins) { return ins.done; });
-        if (it + 1 < n && insertersDone && !(s.maxOverlapRatio > s.cfg.maxOverlapRatio)) {
-            kickDeferred = true;
-            s.time += dt;
-            ++s.step;
-            continue;
-        }
-        const Index N2 = static_cast<Index>(p.size());
+        kickDeferred = it + 1 < n && insertersDone && !(s.maxOverlapRatio > s.cfg.maxOverlapRatio);
         int bad = 0;
-        X = p.x.data();  // the list build may have reordered or resized the arrays
-        V = p.v.data();
-        W = p.omega.data();
-        F = p.f.data();
-        T = p.torque.data();
-        IM = p.invMass.data();
-        II = p.invInertia.data();
+        if (!kickDeferred) {
+            const Index N2 = static_cast<Index>(p.size());
+            X = p.x.data();  // the list build may have reordered or resized the arrays
+            V = p.v.data();
+            W = p.omega.data();
+            F = p.f.data();
+            T = p.torque.data();
+            IM = p.invMass.data();
+            II = p.invInertia.data();
 #pragma omp parallel for num_threads(nt) schedule(static) reduction(+ : bad) firstprivate(X, V, W, F, T, IM, II)
-        for (Index i = 0; i < N2; ++i) {
-            V[i] += (hdt * IM[i]) * F[i];
-            W[i] += (hdt * II[i]) * T[i];
-            if (!std::isfinite(V[i].x() + V[i].y() + V[i].z() + X[i].x() + X[i].y() + X[i].z())) ++bad;
+            for (Index i = 0; i < N2; ++i) bad += secondHalfKick(V, W, X, F, T, IM, II, hdt, i);
         }
         s.time += dt;
         ++s.step;
-        if (bad || s.maxOverlapRatio > s.cfg.maxOverlapRatio) guard(s, bad > 0);
+        if (!kickDeferred && (bad || s.maxOverlapRatio > s.cfg.maxOverlapRatio)) guard(s, bad > 0);
     }
 }
 

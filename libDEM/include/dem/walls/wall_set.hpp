@@ -41,9 +41,9 @@
 #include <Eigen/Geometry>  // cross()
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
-#include <limits>
 #include <vector>
 
 namespace dem {
