@@ -199,6 +199,13 @@ int main(int argc, char** argv) {
         c.sys->setWallActive(c.gate, false);
     }
     const long chunk = static_cast<long>(discharge / repeats / cases.front().sys->dt());
+    // BENCH_PHASE_CLOCK=1: the monotonic clock at the start of the discharge on stderr, so that a
+    // profile of the discharge alone can be cut out (perf record -k CLOCK_MONOTONIC, perf report --time)
+    if (std::getenv("BENCH_PHASE_CLOCK")) {
+        timespec t;
+        clock_gettime(CLOCK_MONOTONIC, &t);
+        std::fprintf(stderr, "discharge starts at %ld.%06ld\n", static_cast<long>(t.tv_sec), t.tv_nsec / 1000);
+    }
     for (int r = 0; r < repeats; ++r)
         for (Case& c : cases) timedChunk(*c.sys, chunk, c.dischargeRates, c.dischargeCpuRates);
     for (Case& c : cases) c.buildsDischarge = c.sys->neighbourBuilds() - c.buildsDischarge;
