@@ -34,6 +34,7 @@ namespace {
 // are accumulated in the same order (F[j] at once, F[i] at the end of its row), so the results
 // are bitwise the same.
 constexpr Index kPrefetch = 12;  // list pairs ahead
+constexpr Index kPrefetchWall = 12;  // near-wall particles ahead
 
 // The dry laws whose touching contacts pass 3 evaluates lane by lane in one vectorised loop
 // (dryContactLanes): Hertz or linear normal force, incremental Hertz-Mindlin tangential
@@ -55,7 +56,7 @@ constexpr bool kBridgeLanes = kWetLanes<Law> && std::is_same_v<typename Law::Adh
 
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
 #define DEM_ROW_LANES 1
-constexpr Index kPrefetchLanes = 16;  // list pairs ahead
+constexpr Index kPrefetchLanes = 32;  // list pairs ahead
 // Pass 1 of one list row with AVX-512, 8 list pairs at a time: the partners' positions, radii
 // and inverse masses gathered from the packed array, the touch test in lanes, and the kept pairs
 // appended in list order with compress stores. Every value is the one the scalar loop computes
@@ -688,6 +689,19 @@ void forcesKernel(System::State& s) {
 #pragma omp for schedule(static)
         for (Index q = 0; q < nNear; ++q) {
             const Index i = s.wallNear[q];
+            // the near particles are a sparse subset spread over the arrays (every layer of a
+            // tall bed has its wall): fetch the lines the skip test and the contact read a few
+            // particles ahead (the hardware prefetchers do not follow this stride)
+            if (q + kPrefetchWall < nNear) {
+                const Index ip = s.wallNear[q + kPrefetchWall];
+                __builtin_prefetch(&X[ip]);
+                if (X0) __builtin_prefetch(&X0[ip]);
+                __builtin_prefetch(&V[ip]);
+                __builtin_prefetch(&W[ip]);
+                __builtin_prefetch(&F[ip], 1);
+                __builtin_prefetch(&T[ip], 1);
+                __builtin_prefetch(&R[ip]);
+            }
             const double Ri = R[i];
             // a wall bridge keeps the particle queried, with the largest reach of its own bridges
             double bridgeReach = 0.0;
