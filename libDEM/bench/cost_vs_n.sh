@@ -20,14 +20,18 @@ for n in $SIZES; do
   chk="$DIR/settled_E2.7e6_$n.chk"
   if [ ! -s "$chk" ]; then
     echo "settling $n particles (E 2.7e6, to an rms speed of 2e-3 m/s) into $chk"
-    "$BENCH" -n "$n" -E 2.7e6 -settle 0.3 -settleSpeed 2e-3 -static 10 -discharge 0 -save "$chk.tmp" > "$chk.log" 2>&1
+    "$BENCH" -n "$n" -E 2.7e6 -settle 0.3 -settleSpeed 2e-3 -static 10 -discharge 0 -save "$chk.tmp" > "$chk.log" 2>&1 ||
+      { echo "cost_vs_n.sh: settling $n particles failed; see $chk.log" >&2; exit 1; }
     mv "$chk.tmp" "$chk"
   fi
 done
 out=$(mktemp)
 for r in $(seq "$ROUNDS"); do
   for n in $SIZES; do
-    line=$("$BENCH" -n "$n" -load "$DIR/settled_E2.7e6_$n.chk" -static 1500 -discharge 0.2 2>/dev/null | grep '^RESULT')
+    run="$DIR/run_$n.log"
+    "$BENCH" -n "$n" -load "$DIR/settled_E2.7e6_$n.chk" -static 1500 -discharge 0.2 > "$run" 2>&1 ||
+      { echo "cost_vs_n.sh: the run of $n particles failed; see $run" >&2; exit 1; }
+    line=$(grep '^RESULT' "$run") || { echo "cost_vs_n.sh: no RESULT line from $BENCH; see $run" >&2; exit 1; }
     st=$(sed -E 's/.*static_cpu=([0-9.e+-]+).*/\1/' <<< "$line")
     di=$(sed -E 's/.*discharge_cpu=([0-9.e+-]+).*/\1/' <<< "$line")
     awk -v r="$r" -v n="$n" -v s="$st" -v d="$di" \
