@@ -66,10 +66,27 @@ constexpr Index kPrefetchLanes = 32;  // list pairs ahead
 // Cand: the row is one of the contact candidates' (contact_candidates.cpp): nbr[q] is the partner
 // and lpos[q] the pair's list position (its history and active flag), for q in [kb, ke); else
 // q is the list position itself.
-template <bool Wet, int H, bool Cand, class Process>
-DEM_INLINE void rowLanes(PairBatch& b, const HotParticle* HP, const Index* nbr, [[maybe_unused]] const Index* lpos,
-                         std::uint8_t* act, double* hist, Index i, Index kb, Index ke, Index kEnd, const Vec3* F,
-                         const Vec3* T, Process& process) {
+// Wet: the kept pairs that are not touching (they hold a bridge, or held one) go to their own batch
+// bb, whose pass 3 has no dry force to compute (processBeyond): mixed in one batch they took the dry
+// lanes too (31 % of the wet hopper's interactions, the result dropped) and an unpredictable branch.
+// The forces then depend on when each batch is evaluated relative to the other, so that this is
+// the same for the contact candidates' rows and the whole list's (which group their pairs in
+// eights differently): bb is evaluated only at the start of a row, when it holds kBeyondFlush pairs
+// or more, and always right after the touching batch (its own flushes do not change the order of
+// its writes). A row with more than kBatch - 8 - kBeyondFlush bridged pairs beyond contact (a large
+// particle in a fine powder) flushes within the row, where the two paths may differ by round-off.
+constexpr int kBeyondFlush = 32;
+template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
+DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
+                         [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist, Index i, Index kb,
+                         Index ke, Index kEnd, const Vec3* F, const Vec3* T, Process& process,
+                         [[maybe_unused]] ProcessBeyond& processBeyond) {
+    if constexpr (Wet) {
+        if (bb.n >= kBeyondFlush) {
+            process();
+            processBeyond();
+        }
+    }
     static_assert(sizeof(HotParticle) == 128, "the gathers index HotParticle in steps of 16 doubles");
     const double* base = HP[0].x.data();
     const HotParticle& hi = HP[i];
@@ -81,6 +98,12 @@ DEM_INLINE void rowLanes(PairBatch& b, const HotParticle* HP, const Index* nbr, 
     constexpr int oR = offsetof(HotParticle, r) / 8, oM = offsetof(HotParticle, invM) / 8;
     for (Index k = kb; k < ke; k += 8) {
         if (b.n > kBatch - 8) process();
+        if constexpr (Wet) {
+            if (bb.n > kBatch - 8) {
+                process();
+                processBeyond();
+            }
+        }
         const int cnt = static_cast<int>(std::min<Index>(8, ke - k));
         // the partners' line (x, r, invM) misses the caches: fetch those kPrefetchLanes pairs ahead
         for (int q = 0; q < cnt; ++q)
@@ -119,18 +142,35 @@ DEM_INLINE void rowLanes(PairBatch& b, const HotParticle* HP, const Index* nbr, 
         }
         const __mmask8 keepT = Wet ? static_cast<__mmask8>(touch | am) : touch;
         const __mmask8 keep = _mm512_mask_cmp_pd_mask(keepT, ms, zero, _CMP_NEQ_UQ);
-        const int m = b.n;
-        _mm512_storeu_pd(b.dx + m, _mm512_maskz_compress_pd(keep, dx));
-        _mm512_storeu_pd(b.dy + m, _mm512_maskz_compress_pd(keep, dy));
-        _mm512_storeu_pd(b.dz + m, _mm512_maskz_compress_pd(keep, dz));
-        _mm512_storeu_pd(b.d2 + m, _mm512_maskz_compress_pd(keep, d2));
-        _mm512_storeu_pd(b.rs + m, _mm512_maskz_compress_pd(keep, rs));
-        _mm512_storeu_pd(b.ms + m, _mm512_maskz_compress_pd(keep, ms));
-        _mm512_storeu_pd(b.rr + m, _mm512_maskz_compress_pd(keep, _mm512_mul_pd(ri, rj)));
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), iv);
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_maskz_compress_epi32(keep, jv));
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.k + m), _mm256_maskz_compress_epi32(keep, kv));
-        b.n = m + __builtin_popcount(keep);
+        const __m512d rr = _mm512_mul_pd(ri, rj);
+        auto append = [&](PairBatch& t, __mmask8 km) {
+            const int m = t.n;
+            _mm512_storeu_pd(t.dx + m, _mm512_maskz_compress_pd(km, dx));
+            _mm512_storeu_pd(t.dy + m, _mm512_maskz_compress_pd(km, dy));
+            _mm512_storeu_pd(t.dz + m, _mm512_maskz_compress_pd(km, dz));
+            _mm512_storeu_pd(t.d2 + m, _mm512_maskz_compress_pd(km, d2));
+            _mm512_storeu_pd(t.rs + m, _mm512_maskz_compress_pd(km, rs));
+            _mm512_storeu_pd(t.ms + m, _mm512_maskz_compress_pd(km, ms));
+            _mm512_storeu_pd(t.rr + m, _mm512_maskz_compress_pd(km, rr));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.i + m), iv);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.j + m), _mm256_maskz_compress_epi32(km, jv));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(t.k + m), _mm256_maskz_compress_epi32(km, kv));
+            t.n = m + __builtin_popcount(km);
+        };
+        if constexpr (Wet) {
+            // both appends unconditional: whether a group has a pair beyond contact is a coin flip.
+            // The beyond-contact batch keeps the pairs' indices only (three stores, not ten, for
+            // every group of a bed where few bridges stretch): its pass 3 recomputes the geometry
+            append(b, static_cast<__mmask8>(keep & touch));
+            const __mmask8 bm = static_cast<__mmask8>(keep & ~touch);
+            const int m2 = bb.n;
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(bb.i + m2), iv);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(bb.j + m2), _mm256_maskz_compress_epi32(bm, jv));
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(bb.k + m2), _mm256_maskz_compress_epi32(bm, kv));
+            bb.n = m2 + __builtin_popcount(bm);
+        } else {
+            append(b, keep);
+        }
         // separated (and no bridge): the history is dropped
         unsigned rel = static_cast<unsigned>(am & ~keepT & lm);
         while (rel) {
@@ -206,7 +246,9 @@ DEM_INLINE void addPairForce(const ContactGeometry& g, const ContactForce& cf, d
 // not touching but hold a bridge (adhesion history > 0: the slot's apply() adds its force), pass 3
 // evaluates them as Law::evaluate does, and every alive contact the slot marks pending (formation,
 // rupture) is listed in pairEv for the serial pass. The one-pair loop this replaced did the same
-// per pair; results are bitwise the same (bench_wet_hopper -save, every model).
+// per pair. With the AVX-512 pass 1 the pairs beyond contact are evaluated in their own batch
+// (rowLanes), so a particle's force sums its pairs in another order than the list's: the same
+// forces to round-off, and the serial pass sorts pairEv back into list order (wetPostForces).
 template <class Law>
 void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRatio,
                      [[maybe_unused]] const void* user, [[maybe_unused]] std::vector<Index>* pairEv) {
@@ -224,7 +266,11 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     const Index* nbr = s.nbr.data();
     double* hist = s.hist.data();
     std::uint8_t* act = s.active.data();
-    PairBatch b;
+    // the batch of touching pairs and (wet, AVX-512 pass 1) the batch of bridged pairs beyond
+    // contact; `cur` is the one that pass 3 evaluates
+    PairBatch batchT;
+    [[maybe_unused]] PairBatch batchB;
+    PairBatch* cur = &batchT;
     [[maybe_unused]] DryLanes L;
     [[maybe_unused]] BridgeLanes B;  // liquid bridges: the lanes' bridges
     [[maybe_unused]] const WetRuntime* W = nullptr;
@@ -239,6 +285,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     // force as Law::evaluate without contact; released when the slot no longer keeps it.
     [[maybe_unused]] auto bridgedBeyondContact = [&](int m, Vec3& Fi_, Vec3& Ti_) {
         if constexpr (A::enabled) {
+            const PairBatch& b = *cur;
             const Index i = b.i[m], j = b.j[m], k = b.k[m];
             const HotParticle& hi = HP[i];
             const HotParticle& hj = HP[j];
@@ -272,6 +319,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     // where the slot path sums fn and ft first): the same forces to round-off.
     [[maybe_unused]] auto wetContactAtLane = [&](int m, double* h, Vec3& fc, Vec3& ti, Vec3& tj) {
         if constexpr (A::enabled) {
+            const PairBatch& b = *cur;
             const Index i = b.i[m], j = b.j[m];
             const HotParticle& hi = HP[i];
             const HotParticle& hj = HP[j];
@@ -297,6 +345,10 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         }
     };
     auto process = [&]() {
+        PairBatch& b = *cur;
+        // the batch of bridged pairs beyond contact: no dry force unless d rounded to R_i + R_j
+        // made a lane touching after all (pass 1 tests d^2 < (R_i + R_j)^2, this pass delta > 0)
+        [[maybe_unused]] const bool beyond = cur == &batchB;
         const int n = b.n;
         // the open row's sums, the counters and the arrays in locals: the closure's copies would be
         // reloaded and stored again after every store to a double (they might alias)
@@ -316,6 +368,22 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             mr = mrL;
             b.n = 0;
         };
+        // the beyond-contact batch of the AVX-512 pass 1 holds indices only (rowLanes): the geometry
+        // by pass 1's expressions (the same values)
+        if (beyond) {
+            for (int m = 0; m < n; ++m) {
+                const HotParticle& hi = HP[b.i[m]];
+                const HotParticle& hj = HP[b.j[m]];
+                const double dx = hi.x.x() - hj.x.x(), dy = hi.x.y() - hj.x.y(), dz = hi.x.z() - hj.x.z();
+                b.dx[m] = dx;
+                b.dy[m] = dy;
+                b.dz[m] = dz;
+                b.d2[m] = (dx * dx + dy * dy) + dz * dz;
+                b.rs[m] = hi.r + hj.r;
+                b.ms[m] = hi.invM + hj.invM;
+                b.rr[m] = hi.r * hj.r;
+            }
+        }
         // pass 2: square roots and the division, vectorisable (no loop-carried dependence)
         for (int m = 0; m < n; ++m) {
             const double d = std::sqrt(b.d2[m]);
@@ -403,9 +471,16 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     for (int m = 0; m < n; ++m) oneType &= pairType[m] == type0;
                 }
             }
-            if (uniform) {
+            bool needDry = true;
+            if constexpr (kWetLanes<Law>) {
+                if (beyond) {
+                    needDry = false;
+                    for (int m = 0; m < n; ++m) needDry |= b.delta[m] > 0.0;
+                }
+            }
+            if (needDry && uniform) {
                 dryContactLanesUniform<NL::kind>(b, L, n, dt, C[type0]);
-            } else {
+            } else if (needDry) {
                 for (int m = 0; m < n; ++m) setLaneCoefficients<NL::kind>(L, m, C[pairType[m]]);
                 if constexpr (A::enabled)
                     for (int m = 0; m < n; ++m) L.mu[m] = laneMu[m];
@@ -530,6 +605,16 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         close();
     };
 
+    auto processT = [&]() {
+        cur = &batchT;
+        process();
+    };
+    [[maybe_unused]] auto processB = [&]() {
+        cur = &batchB;
+        process();
+    };
+    PairBatch& b = batchT;  // the scalar pass 1 keeps every pair in one batch
+
     // pass 1, over this thread's rows (static schedule: one contiguous chunk, in order)
 #if DEM_ROW_LANES
     if (s.cand.on && s.cand.start.size() == p.size() + 1) {  // the contact candidates' rows
@@ -539,7 +624,9 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         const Index cEnd = cs[N];
 #pragma omp for schedule(static) nowait
         for (Index i = 0; i < N; ++i)
-            if (cs[i] != cs[i + 1]) rowLanes<A::enabled, H, true>(b, HP, cj, ck, act, hist, i, cs[i], cs[i + 1], cEnd, F, T, process);
+            if (cs[i] != cs[i + 1])
+                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, i, cs[i], cs[i + 1], cEnd, F, T,
+                                              processT, processB);
     } else
 #endif
 #pragma omp for schedule(static) nowait
@@ -550,7 +637,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         const Vec3 xi = hi.x;
         const double Ri = hi.r;
 #if DEM_ROW_LANES
-        rowLanes<A::enabled, H, false>(b, HP, nbr, nullptr, act, hist, i, kb, ke, kEnd, F, T, process);
+        rowLanes<A::enabled, H, false>(batchT, batchB, HP, nbr, nullptr, act, hist, i, kb, ke, kEnd, F, T, processT,
+                                       processB);
         continue;
 #endif
         for (Index k = kb; k < ke; ++k) {
@@ -594,10 +682,11 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 act[k] = 0;
                 if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
             }
-            if (b.n == kBatch) process();
+            if (b.n == kBatch) processT();
         }
     }
-    process();
+    processT();
+    processB();
     switchRow(F, T, row, Fi, Ti, -1);
     nc += ncl;
     maxRatio = mr;

@@ -251,8 +251,11 @@ void wetPostForces(System::State& s) {
     double pairReach = 0.0, wallReach = 0.0;
     const Index* start = s.start.data();
     const Index nRows = static_cast<Index>(s.listN);
-    // particle-particle, in list order (thread lists are contiguous chunks of rows, in order)
-    for (const std::vector<Index>& ev : w.pairEvents) {
+    // particle-particle, in list order (thread lists are contiguous chunks of rows, in order; within
+    // one the force pass lists the touching and the beyond-contact batches' events as they come, so
+    // they are sorted first: the films then change in list order however the batches fell)
+    for (std::vector<Index>& ev : w.pairEvents) {
+        std::sort(ev.begin(), ev.end());
         Index i = 0;
         for (const Index k : ev) {
             i = static_cast<Index>(std::upper_bound(start + i, start + nRows + 1, k) - start) - 1;
