@@ -1066,6 +1066,8 @@ const KernelSet* pickN(const ContactModel& m, TypeList<Ns...>) {
 
 }  // namespace
 
+bool contactCandidatesSupported() { return DEM_ROW_LANES != 0; }
+
 const KernelSet& selectKernel(const ContactModel& m) {
     auto check = [](const std::string& slot, const std::string& v, bool ok, const std::string& valid) {
         if (!ok)

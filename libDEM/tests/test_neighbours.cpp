@@ -145,6 +145,8 @@ TEST(Neighbours, SortEveryStepVersusNever) {
 // rebuilt many times), on one and two threads: positions, velocities and contact histories equal
 // those of the same run without candidates, bitwise.
 TEST(Neighbours, ContactCandidatesGiveTheWholeListsBits) {
+    if (!contactCandidatesSupported())  // they feed the AVX-512 pass 1 only: never built without it
+        GTEST_SKIP() << "libDEM built without AVX-512 (LIBDEM_MARCH): the contact candidates are not used";
     for (int threads : {1, 2}) {
         demtest::BedOptions a;
         a.threads = threads;

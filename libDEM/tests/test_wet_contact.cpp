@@ -324,6 +324,8 @@ TEST(WetContact, OneAndTwoThreadsAgree) {
 // beyond contact stays in pass 1: a wet bed settling with bridges forming and rupturing gives the
 // bits of the run without candidates (positions, films, bridge counts).
 TEST(WetContact, ContactCandidatesGiveTheWholeListsBits) {
+    if (!contactCandidatesSupported())  // they feed the AVX-512 pass 1 only: never built without it
+        GTEST_SKIP() << "libDEM built without AVX-512 (LIBDEM_MARCH): the contact candidates are not used";
     System a = wetScene(1, 300, 0.1, "willett", "asContributed", 0.6e-3), b = wetScene(1, 300, 0.1, "willett", "asContributed", 0.6e-3, false);
     for (int chunk = 0; chunk < 12; ++chunk) {
         a.step(1000);

@@ -85,7 +85,8 @@ struct SystemConfig {
     int sortEvery = 10;               // spatial sort at every n-th neighbour-list build (0: never)
     bool relativeRebuild = true;      // rebuild on relative displacements (list_validity.cpp); false: max |dx| > skin/2
     bool contactCandidates = true;    // the force pass scans only the list pairs that can touch before the
-                                      // candidates' next build (contact_candidates.cpp; the same results)
+                                      // candidates' next build (contact_candidates.cpp; the same results);
+                                      // used by the AVX-512 pass 1 only (contactCandidatesSupported())
     double maxOverlapRatio = 0.5;     // guard: stop when delta / min(R_i, R_j) exceeds this
     int threads = 0;                  // OpenMP threads; 0: omp_get_max_threads()
     int minParticlesPerThread = 2000; // use fewer threads on small scenes (thread start-up and barriers cost more)
@@ -232,5 +233,9 @@ public:
 private:
     std::unique_ptr<State> s_;
 };
+
+// Whether this build of libDEM uses SystemConfig::contactCandidates: its force pass scans them with
+// the AVX-512 pass 1 (LIBDEM_MARCH with AVX-512F/VL/BW); otherwise the whole list rows, the same forces.
+bool contactCandidatesSupported();
 
 }  // namespace dem
