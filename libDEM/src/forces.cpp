@@ -686,7 +686,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         }
     }
     processT();
-    processB();
+    if constexpr (A::enabled) processB();  // only wet laws fill the beyond-contact batch
     switchRow(F, T, row, Fi, Ti, -1);
     nc += ncl;
     maxRatio = mr;
