@@ -303,7 +303,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             const PairCoeffs& c = C[hi.mat * nMat + hj.mat];
             ContactForce cf;
             double* h = hist + static_cast<std::ptrdiff_t>(k) * H;
-            if (!A::apply(g, c, h + HA, cf)) {  // as Law::evaluate without contact
+            Law::clearContactSprings(h);      // as Law::evaluate without contact
+            if (!A::apply(g, c, h + HA, cf)) {
                 releasePair<H>(act, hist, k);
                 return;
             }
@@ -504,6 +505,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                             continue;
                         }
                         actL[k] = 1;
+                        // no contact area: the tangential and rolling springs restart (Law::evaluate)
+                        Law::clearContactSprings(histL + static_cast<std::ptrdiff_t>(k) * H);
                         if (pairEv && -b.delta[m] >= B.sc[q]) pairEv->push_back(k);  // pending(): rupture
                         const Vec3 fc(B.fx[q], B.fy[q], B.fz[q]);
                         FiL += fc;

@@ -234,6 +234,70 @@ TEST(WetContact, BridgeStretchedBeyondTheDryListReachKeepsItsKernelForceAndResta
     std::remove(ck.c_str());
 }
 
+// The tangential spring (Mindlin-Deresiewicz 1953: the elastic tangential compliance of a contact
+// area) exists only while the surfaces touch. A bridged pair or a particle with a wall bridge that
+// separates keeps its contact history for the bridge, but the tangential (and rolling) part must
+// restart at zero: a contact that re-forms after a separation is a new contact. Protocol, for a
+// pair and for a sphere on a floor: (1) touching, sliding slowly in y (sticking, the spring loads),
+// (2) separated by 1 um (< s_c: the bridge holds) for one step, (3) touching again at rest: the
+// tangential force of (3) is the fresh spring's, k_t v_t dt = 0 (v_t = 0), not the loaded one's.
+TEST(WetContact, ContactThatReformsAfterSeparatingWithinABridgeStartsAFreshTangentialSpring) {
+    const double overlap = 1e-5, u = 1e-3;
+    for (const bool wall : {false, true}) {
+        SystemConfig cfg;
+        cfg.skin = 0.1e-3;
+        cfg.model = {"hertz", "hertzMindlin", "epsd", "liquidBridge"};
+        cfg.gravity = Vec3::Zero();
+        cfg.log = [](const std::string&) {};
+        cfg.wet.capillary = "willett";
+        cfg.wet.surfaceTension = 0.06;
+        cfg.wet.viscousNormal = cfg.wet.viscousTangential = false;
+        cfg.wet.waterContent = 0.1;
+        System sys(cfg);
+        sys.materials().add({"steel", 2.7e6, 0.3, 7400});
+        PairProperties pp;
+        pp.friction = 0.3;
+        pp.rollingFriction = 0.05;
+        sys.materials().setDefaultPair(pp);
+        if (wall) sys.walls().addPlane(Vec3::Zero(), Vec3::UnitZ(), 0, "floor");
+        else sys.addParticle(Vec3::Zero(), R, 0);
+        const Vec3 touching = wall ? Vec3(0, 0, R - overlap) : Vec3(2 * R - overlap, 0, 0);
+        const Vec3 apart = wall ? Vec3(0, 0, R + 1e-6) : Vec3(2 * R + 1e-6, 0, 0);
+        sys.addParticle(touching, R, 0);
+        sys.setup();
+        Particles& p = sys.particles();
+        const std::size_t m = p.size() - 1;  // the moving sphere
+        auto place = [&](const Vec3& x, const Vec3& v) {
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                p.x[i] = i == m ? x : Vec3::Zero();
+                p.v[i] = i == m ? v : Vec3::Zero();
+                p.omega[i].setZero();
+                p.f[i].setZero();  // no first half kick from the last step's forces: exactly at rest
+                p.torque[i].setZero();
+            }
+            sys.step(1);
+        };
+        for (int it = 0; it < 20; ++it) place(touching, Vec3(0, u, 0));  // (1)
+        const auto bridges = [&] { return wall ? sys.wetDiagnostics().wallBridges : sys.wetDiagnostics().bridges; };
+        ASSERT_EQ(bridges(), 1) << "wall " << wall;
+        place(touching, Vec3::Zero());  // still loaded, at rest: the spring's force alone
+        const double loaded = std::abs(p.f[m].y());
+        ASSERT_GT(loaded, 1e-6) << "wall " << wall;  // the spring holds k_t xi ~ 1e-5 N
+        place(apart, Vec3::Zero());  // (2)
+        ASSERT_EQ(bridges(), 1) << "wall " << wall;
+        if (!wall) {
+            const auto cs = sys.contacts();
+            ASSERT_EQ(cs.size(), 1u);
+            for (int c = 0; c < 6; ++c) EXPECT_EQ(cs[0].history[c], 0.0) << "tangential/rolling history " << c;
+        }
+        place(touching, Vec3::Zero());  // (3)
+        std::printf("%s: tangential force loaded %.3e N, after re-forming %.3e N\n", wall ? "wall" : "pair", loaded,
+                    std::abs(p.f[m].y()));
+        EXPECT_LT(std::abs(p.f[m].y()), 1e-9 * loaded) << "wall " << wall;
+        EXPECT_GT(std::abs(wall ? p.f[m].z() : p.f[m].x()), 0.0);  // touching: the normal force acts
+    }
+}
+
 // 10,000 wet particles as a granular gas in a closed box (no gravity, random velocities up to
 // 0.3 m/s per component, solid fraction 0.24): every collision can form a bridge, and the pairs
 // that fly apart rupture theirs; the box walls hold wall bridges, and an outlet slab along one

@@ -43,10 +43,19 @@ struct ContactLaw {
         }
         fe = 0.0;
         if constexpr (A::enabled) {
+            // not touching, kept for the adhesion slot (a liquid bridge): the tangential and rolling
+            // springs belong to a contact area (Mindlin & Deresiewicz 1953), so they restart at zero;
+            // a contact that re-forms within the bridge is a new contact
+            clearContactSprings(h);
             out = ContactForce{};
             return A::apply(g, c, h + historyT + historyR, out);
         }
         return false;
+    }
+
+    // The tangential and rolling parts of a pair's history, zeroed (a pair beyond contact).
+    DEM_INLINE static void clearContactSprings(double* h) {
+        for (int q = 0; q < historyT + historyR; ++q) h[q] = 0.0;
     }
 
     // The touching branch of evaluate (g.delta > 0), with g.dampScale already set
