@@ -419,6 +419,15 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             if constexpr (kBridgeLanes<Law>) {
                 slotFriction = W && W->lubrication;
             }
+            // the beyond-contact batch needs the dry lanes only if d rounded to R_i + R_j made a lane
+            // touching; without them it needs no tangential history
+            bool needDry = true;
+            if constexpr (kWetLanes<Law>) {
+                if (beyond) {
+                    needDry = false;
+                    for (int m = 0; m < n; ++m) needDry |= b.delta[m] > 0.0;
+                }
+            }
             [[maybe_unused]] int nBridged = 0;
             for (int m = 0; m < n; ++m) {
                 const HotParticle& hi = HP[b.i[m]];
@@ -435,9 +444,11 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 L.ri[m] = hi.r;
                 L.rj[m] = hj.r;
                 const double* h = histL + static_cast<std::ptrdiff_t>(b.k[m]) * H;
-                L.h0[m] = h[0];
-                L.h1[m] = h[1];
-                L.h2[m] = h[2];
+                if (needDry) {
+                    L.h0[m] = h[0];
+                    L.h1[m] = h[1];
+                    L.h2[m] = h[2];
+                }
                 pairType[m] = hi.mat * nMat + hj.mat;
                 uniform &= pairType[m] == type0;
                 if constexpr (kBridgeLanes<Law>) {
@@ -446,10 +457,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     B.sc[m] = h[HA + 3];
                     B.fc0[m] = h[HA + 4];
                     nBridged += h[HA] > 0.0;
-                    if (!slotFriction) {
-                        laneMu[m] = C[pairType[m]].mu;
-                        continue;
-                    }
+                    if (!slotFriction) continue;  // every lane's friction is its pair's mu
                 }
                 if constexpr (A::enabled) {
                     // the slot's sliding friction (wet-friction lubrication model): a batch whose
@@ -472,19 +480,14 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     for (int m = 0; m < n; ++m) oneType &= pairType[m] == type0;
                 }
             }
-            bool needDry = true;
-            if constexpr (kWetLanes<Law>) {
-                if (beyond) {
-                    needDry = false;
-                    for (int m = 0; m < n; ++m) needDry |= b.delta[m] > 0.0;
-                }
-            }
             if (needDry && uniform) {
                 dryContactLanesUniform<NL::kind>(b, L, n, dt, C[type0]);
             } else if (needDry) {
                 for (int m = 0; m < n; ++m) setLaneCoefficients<NL::kind>(L, m, C[pairType[m]]);
-                if constexpr (A::enabled)
-                    for (int m = 0; m < n; ++m) L.mu[m] = laneMu[m];
+                if constexpr (A::enabled) {
+                    if (slotFriction)  // else setLaneCoefficients gave each lane its pair's mu
+                        for (int m = 0; m < n; ++m) L.mu[m] = laneMu[m];
+                }
                 dryContactLanes<NL::kind>(b, L, n, dt);
             }
             // the bridges in lanes when the batch has one pair of materials, else by the slot
