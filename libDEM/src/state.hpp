@@ -6,12 +6,18 @@
 #include "dem/system.hpp"
 
 #include <array>
+#include <cstddef>
+#include <cstring>
 #include <memory>
 
 #include <cstdint>
 #include <random>
 #include <utility>
 #include <vector>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 namespace dem {
 
@@ -222,6 +228,30 @@ inline void fillHot(HotParticle& h, const HotSource& p, Index i) {
     h.invI = p.invI[i];
     h.mat = p.mat[i];
 }
+
+// fillHot with non-temporal stores, for scenes whose arrays far exceed the caches (System::step,
+// kStreamHotFrom): the drift writes every entry in full, and a normal store first reads the two
+// lines it overwrites (read for ownership); by the force pass they are evicted anyway, since the
+// step streams several hundred bytes per particle. Measured (160k settled bed, 1 thread,
+// alternating runs of the same build with and without): static 9.08e6 -> 9.45e6 particle-steps/s
+// (medians of 6 rounds, fast phase of the machine), +2.5 % (median of 8 short rounds, slow phase);
+// at 10k 1 % slower (the array is still in the caches there), hence the threshold. The thread that streams must fence
+// (_mm_sfence) before another reads the entries. Same bytes as fillHot (padding zeroed).
+#if defined(__AVX512F__)
+inline void streamHot(HotParticle& h, const HotSource& p, Index i) {
+    static_assert(offsetof(HotParticle, r) == 24 && offsetof(HotParticle, v) == 32 &&
+                      offsetof(HotParticle, invM) == 56 && offsetof(HotParticle, w) == 64 &&
+                      offsetof(HotParticle, invI) == 88 && offsetof(HotParticle, mat) == 96,
+                  "streamHot writes HotParticle's two lines by this layout");
+    const Vec3 &x = p.x[i], &v = p.v[i], &w = p.w[i];
+    const std::uint64_t mb = static_cast<std::uint32_t>(p.mat[i]);  // the int in the low half
+    double md;
+    std::memcpy(&md, &mb, sizeof md);
+    double* d = reinterpret_cast<double*>(&h);
+    _mm512_stream_pd(d, _mm512_setr_pd(x.x(), x.y(), x.z(), p.r[i], v.x(), v.y(), v.z(), p.invM[i]));
+    _mm512_stream_pd(d + 8, _mm512_setr_pd(w.x(), w.y(), w.z(), p.invI[i], md, 0.0, 0.0, 0.0));
+}
+#endif
 
 // Copies the SoA state into the packed gather array (parallel), unless the drift of this step
 // already did (State::hotFresh).

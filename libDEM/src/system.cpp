@@ -398,6 +398,11 @@ inline int secondHalfKick(Vec3* V, Vec3* W, const Vec3* X, const Vec3* F, const 
 
 }  // namespace
 
+// From this many particles the drift writes the force pass's gather array with non-temporal
+// stores (streamHot, state.hpp): 65,536 entries are 8 MB, and the step streams ~600 B per particle
+// (~40 MB), beyond the last-level cache of the machines measured (32 MB).
+constexpr Index kStreamHotFrom = 65536;
+
 void System::step(long n) {
     State& s = *s_;
     if (!s.isSetup) setup();
@@ -444,21 +449,36 @@ void System::step(long n) {
         const HotSource src(p);
         const bool kick2 = kickDeferred;  // the previous step's second half kick comes first
         int badKick = 0;
+#if defined(__AVX512F__)
+        const bool streamHotEntries = hot && N >= kStreamHotFrom;
+#endif
         // velocity Verlet (the paper's eqs. 7-8): half kick, drift
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(max : maxd2, maxc2) reduction(+ : badKick) \
+#pragma omp parallel num_threads(nt) reduction(max : maxd2, maxc2) reduction(+ : badKick) \
     firstprivate(X, V, W, F, T, X0, FE, TE, M, IM, II, xc, mobile, hot, src)
-        for (Index i = 0; i < N; ++i) {
-            if (kick2) badKick += secondHalfKick(V, W, X, F, T, IM, II, hdt, i);
-            V[i] += (hdt * IM[i]) * F[i];
-            W[i] += (hdt * II[i]) * T[i];
-            X[i] += dt * V[i];
-            if (sameList) maxd2 = std::max(maxd2, (X[i] - X0[i]).squaredNorm());
-            if (cand) maxc2 = std::max(maxc2, mobile[i] ? 0.0 : (X[i] - xc[i]).squaredNorm());
-            if (hot) fillHot(hot[i], src, i);
-            if (initForce) {
-                F[i] = M[i] * grav + FE[i];
-                T[i] = TE[i];
+        {
+#pragma omp for schedule(static) nowait
+            for (Index i = 0; i < N; ++i) {
+                if (kick2) badKick += secondHalfKick(V, W, X, F, T, IM, II, hdt, i);
+                V[i] += (hdt * IM[i]) * F[i];
+                W[i] += (hdt * II[i]) * T[i];
+                X[i] += dt * V[i];
+                if (sameList) maxd2 = std::max(maxd2, (X[i] - X0[i]).squaredNorm());
+                if (cand) maxc2 = std::max(maxc2, mobile[i] ? 0.0 : (X[i] - xc[i]).squaredNorm());
+                if (hot) {
+#if defined(__AVX512F__)
+                    if (streamHotEntries) streamHot(hot[i], src, i);
+                    else
+#endif
+                        fillHot(hot[i], src, i);
+                }
+                if (initForce) {
+                    F[i] = M[i] * grav + FE[i];
+                    T[i] = TE[i];
+                }
             }
+#if defined(__AVX512F__)
+            if (streamHotEntries) _mm_sfence();  // this thread's streamed entries, before the force pass reads them
+#endif
         }
         s.hotFresh = hot != nullptr;
         s.forceInit = initForce;
