@@ -23,36 +23,55 @@ void liquidBridgeLanes(const PairBatch& b, const DryLanes& L, BridgeLanes& B, in
                        double cosTheta, const bridge::ContactViscous& cv) {
     const bool willett = p.capillary.model == bridge::CapillaryModel::Willett;
     const double sigma = p.capillary.surface_tension;
-    // effective radius (bridge::effective_radius of two spheres) and the capillary force
-#pragma omp simd
+    const bridge::ViscousParams& vp = p.viscous;
+    const double hMin = vp.min_gap;
+    const double cvR = cv.Rstar, cvN = cv.cn, cvT = cv.ct;  // (locals: B's stores cannot alias them)
+    // effective radius (bridge::effective_radius of two spheres); whether every lane with a bridge
+    // takes the values kept for contact - its capillary force at contact, the viscous coefficients
+    // of h_eff = h_min - as the lanes of a batch of touching equal spheres all do: then the closed
+    // form and the logarithm are not computed (the lanes computed them and
+    // selected the kept values: the same bits). A lane without a bridge: its force is dropped.
+    int notCached = 0, notKnown = 0;
+#pragma omp simd reduction(+ : notCached, notKnown)
     for (int m = 0; m < n; ++m) {
         const double ri = L.ri[m], rj = L.rj[m];
         const double R = 2.0 * ri * rj / (ri + rj);
         B.R[m] = R;
         const double gap = -b.delta[m];
-        const double s = gap > 0.0 ? gap : 0.0;
-        // Willett at s = 0 gives 2 pi R sigma cos(theta) / 1, the bits of the model's s = 0 branch;
-        // a lane without a bridge (volume 0) divides by sqrt(DBL_MIN) instead of 0 (result dropped),
-        // every volume >= DBL_MIN is kept as it is
-        const double vol = std::max(B.vol[m], std::numeric_limits<double>::min());
-        const double fw = bridge::willett_closed_form(R, s, vol, sigma, cosTheta);
-        B.cap[m] = gap <= 0.0 && B.fc0[m] > 0.0 ? B.fc0[m] : fw;
+        const bool bridged = B.vol[m] > 0.0;
+        notCached += bridged && !(gap <= 0.0 && B.fc0[m] > 0.0);
+        notKnown += bridged && !(gap <= hMin && 0.5 * R == cvR);
     }
-    if (!willett) {
+    if (notCached == 0) {
+        for (int m = 0; m < n; ++m) B.cap[m] = B.fc0[m];
+    } else {
+        // the capillary force
+#pragma omp simd
+        for (int m = 0; m < n; ++m) {
+            const double gap = -b.delta[m];
+            const double s = gap > 0.0 ? gap : 0.0;
+            // Willett at s = 0 gives 2 pi R sigma cos(theta) / 1, the bits of the model's s = 0
+            // branch; a lane without a bridge (volume 0) divides by sqrt(DBL_MIN) instead of 0
+            // (result dropped), every volume >= DBL_MIN is kept as it is
+            const double vol = std::max(B.vol[m], std::numeric_limits<double>::min());
+            const double fw = bridge::willett_closed_form(B.R[m], s, vol, sigma, cosTheta);
+            B.cap[m] = gap <= 0.0 && B.fc0[m] > 0.0 ? B.fc0[m] : fw;
+        }
+    }
+    if (!willett && notCached > 0) {
         for (int m = 0; m < n; ++m) {
             const double gap = -b.delta[m];
             if (!(B.vol[m] > 0.0) || gap >= B.sc[m] || (gap <= 0.0 && B.fc0[m] > 0.0)) continue;
             B.cap[m] = bridge::capillary_force_within_range(p.capillary, cosTheta, B.R[m], gap, B.vol[m], B.sc[m]);
         }
     }
-    const bridge::ViscousParams& vp = p.viscous;
+    const bool allKnown = notKnown == 0;
     const bool viscous = vp.viscosity > 0.0;
     const bool vNormal = viscous && vp.normal, vTangential = viscous && vp.tangential;
-    const double eta = vp.viscosity, hMin = vp.min_gap;
-    const double cvR = cv.Rstar, cvN = cv.cn, cvT = cv.ct;  // (locals: B's stores cannot alias them)
+    const double eta = vp.viscosity;
     // ln(R*/h_eff) where the tangential coefficient is not the touching bridge's kept one (a lane
     // whose logarithm is not used gets 0: no NaN reaches the max of the bracket)
-    if (vTangential) {
+    if (vTangential && !allKnown) {
 #pragma omp simd
         for (int m = 0; m < n; ++m) {
             const double gap = -b.delta[m];
@@ -61,6 +80,7 @@ void liquidBridgeLanes(const PairBatch& b, const DryLanes& L, BridgeLanes& B, in
             B.lg[m] = skip ? 0.0 : bridge::lubrication_log(Rs / std::max(gap, hMin));
         }
     }
+    // (all known: every lane's logarithm is unused, its coefficient the kept one)
 #pragma omp simd
     for (int m = 0; m < n; ++m) {
         const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
@@ -77,7 +97,7 @@ void liquidBridgeLanes(const PairBatch& b, const DryLanes& L, BridgeLanes& B, in
         const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
         // wet_slot_force
         const double Rs = 0.5 * B.R[m];
-        const bool known = gap <= hMin && Rs == cvR;  // h_eff = h_min: the kept coefficients
+        const bool known = allKnown || (gap <= hMin && Rs == cvR);  // h_eff = h_min: the kept coefficients
         double fn = -B.cap[m];
         if (vNormal) fn -= (known ? cvN : bridge::viscous_normal_coefficient(Rs, gap, eta, hMin)) * vn;
         double tx = 0.0, ty = 0.0, tz = 0.0;
