@@ -29,8 +29,8 @@ void liquidBridgeLanes(const PairBatch& b, const DryLanes& L, BridgeLanes& B, in
     // effective radius (bridge::effective_radius of two spheres); whether every lane with a bridge
     // takes the values kept for contact - its capillary force at contact, the viscous coefficients
     // of h_eff = h_min - as the lanes of a batch of touching equal spheres all do: then the closed
-    // form and the logarithm are not computed (the lanes computed them and
-    // selected the kept values: the same bits). A lane without a bridge: its force is dropped.
+    // form and the logarithm are not computed (the lanes computed them and selected the kept
+    // values: the same bits). A lane without a bridge: its force is dropped.
     int notCached = 0, notKnown = 0;
 #pragma omp simd reduction(+ : notCached, notKnown)
     for (int m = 0; m < n; ++m) {

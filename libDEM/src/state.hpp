@@ -235,8 +235,9 @@ inline void fillHot(HotParticle& h, const HotSource& p, Index i) {
 // step streams several hundred bytes per particle. Measured (160k settled bed, 1 thread,
 // alternating runs of the same build with and without): static 9.08e6 -> 9.45e6 particle-steps/s
 // (medians of 6 rounds, fast phase of the machine), +2.5 % (median of 8 short rounds, slow phase);
-// at 10k 1 % slower (the array is still in the caches there), hence the threshold. The thread that streams must fence
-// (_mm_sfence) before another reads the entries. Same bytes as fillHot (padding zeroed).
+// at 10k 1 % slower (the array is still in the caches there), hence the threshold. The thread
+// that streams must fence (_mm_sfence) before another reads the entries. Same bytes as fillHot
+// (padding zeroed); test Threads.LargeSceneStreamsItsGatherArrayAndGivesEachRowTheMotionOfTheRowAlone.
 #if defined(__AVX512F__)
 inline void streamHot(HotParticle& h, const HotSource& p, Index i) {
     static_assert(offsetof(HotParticle, r) == 24 && offsetof(HotParticle, v) == 32 &&
