@@ -142,6 +142,15 @@ DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const Hot
         }
         const __mmask8 keepT = Wet ? static_cast<__mmask8>(touch | am) : touch;
         const __mmask8 keep = _mm512_mask_cmp_pd_mask(keepT, ms, zero, _CMP_NEQ_UQ);
+        // the kept pairs' history lines: pass 3 reads them when the batch is full, up to 64 pairs
+        // later (a prefetch does not stall the appends; the wet hopper's 64 B histories of 4000
+        // particles do not fit in L2, and pass 3's gather waited on them)
+        if constexpr (H > 0) {
+            alignas(32) Index kq[8];
+            _mm256_store_si256(reinterpret_cast<__m256i*>(kq), kv);
+            for (unsigned km = keep; km; km &= km - 1)
+                __builtin_prefetch(hist + static_cast<std::ptrdiff_t>(kq[__builtin_ctz(km)]) * H);
+        }
         const __m512d rr = _mm512_mul_pd(ri, rj);
         auto append = [&](PairBatch& t, __mmask8 km) {
             const int m = t.n;
@@ -497,28 +506,68 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 if (bridgeLanes)
                     liquidBridgeLanes(b, L, B, n, W->pair[type0], W->cosTheta[type0], W->contactViscous[type0]);
             }
+            if constexpr (kBridgeLanes<Law>) {
+                if (bridgeLanes) {
+                    // Every lane's force comes from the lanes: this loop calls nothing (a call, even
+                    // on a rare branch, kept the row's sums and counters in memory across the whole
+                    // loop); the pairs that need the serial pass are listed after it, in the same
+                    // order. The same operations as the general loop below, so the same bits.
+                    Index ev[kBatch];
+                    int nEv = 0;
+                    const double* film = W->liquid;
+                    for (int m = 0; m < n; ++m) {
+                        const Index i = b.i[m], j = b.j[m], k = b.k[m];
+                        switchRow(FL, TL, rowL, FiL, TiL, i);
+                        double* h = histL + static_cast<std::ptrdiff_t>(k) * H;
+                        if (!(b.delta[m] > 0.0)) {  // beyond contact (or d rounded up)
+                            if (!(B.vol[m] > 0.0)) {  // no bridge: apply() does not keep it
+                                releasePair<H>(actL, histL, k);
+                                continue;
+                            }
+                            actL[k] = 1;
+                            // no contact area: the tangential and rolling springs restart (Law::evaluate)
+                            Law::clearContactSprings(h);
+                            ev[nEv] = k;
+                            nEv += -b.delta[m] >= B.sc[m];  // pending(): rupture
+                            const Vec3 fc(B.fx[m], B.fy[m], B.fz[m]);
+                            FiL += fc;
+                            FL[j] -= fc;
+                            TiL += Vec3(0.0 - B.qix[m], 0.0 - B.qiy[m], 0.0 - B.qiz[m]);
+                            TL[j] -= Vec3(0.0 + B.qjx[m], 0.0 + B.qjy[m], 0.0 + B.qjz[m]);
+                            continue;
+                        }
+                        h[0] = L.h0[m];
+                        h[1] = L.h1[m];
+                        h[2] = L.h2[m];
+                        actL[k] = 1;
+                        if (B.vol[m] > 0.0) {  // a touching bridge: dry lane + bridge lane
+                            FiL += Vec3(L.fx[m] + B.fx[m], L.fy[m] + B.fy[m], L.fz[m] + B.fz[m]);
+                            FL[j] -= Vec3(L.fx[m] + B.fx[m], L.fy[m] + B.fy[m], L.fz[m] + B.fz[m]);
+                            TiL += Vec3(L.tix[m] - B.qix[m], L.tiy[m] - B.qiy[m], L.tiz[m] - B.qiz[m]);
+                            TL[j] -= Vec3(L.tjx[m] + B.qjx[m], L.tjy[m] + B.qjy[m], L.tjz[m] + B.qjz[m]);
+                            ev[nEv] = k;
+                            nEv += -b.delta[m] >= B.sc[m];  // pending() (gap < 0: never)
+                        } else {  // touching, no bridge: the dry force; pending(): formation
+                            const Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
+                            FiL += fc;
+                            FL[j] -= fc;
+                            TiL += Vec3(L.tix[m], L.tiy[m], L.tiz[m]);
+                            TL[j] -= Vec3(L.tjx[m], L.tjy[m], L.tjz[m]);
+                            ev[nEv] = k;
+                            nEv += W->formable(film[i], L.ri[m]) && W->formable(film[j], L.rj[m]);
+                        }
+                        ++nclL;
+                        mrL = std::max(mrL, L.ratio[m]);
+                    }
+                    if (pairEv) pairEv->insert(pairEv->end(), ev, ev + nEv);
+                    close();
+                    return;
+                }
+            }
             for (int m = 0; m < n; ++m) {
                 const Index i = b.i[m], j = b.j[m], k = b.k[m];
                 switchRow(FL, TL, rowL, FiL, TiL, i);
-                if constexpr (kBridgeLanes<Law>) {
-                    if (bridgeLanes && !(b.delta[m] > 0.0)) {  // beyond contact (or d rounded up)
-                        const int q = m;
-                        if (!(B.vol[q] > 0.0)) {  // no bridge: apply() does not keep it
-                            releasePair<H>(actL, histL, k);
-                            continue;
-                        }
-                        actL[k] = 1;
-                        // no contact area: the tangential and rolling springs restart (Law::evaluate)
-                        Law::clearContactSprings(histL + static_cast<std::ptrdiff_t>(k) * H);
-                        if (pairEv && -b.delta[m] >= B.sc[q]) pairEv->push_back(k);  // pending(): rupture
-                        const Vec3 fc(B.fx[q], B.fy[q], B.fz[q]);
-                        FiL += fc;
-                        FL[j] -= fc;
-                        TiL += Vec3(0.0 - B.qix[q], 0.0 - B.qiy[q], 0.0 - B.qiz[q]);
-                        TL[j] -= Vec3(0.0 + B.qjx[q], 0.0 + B.qjy[q], 0.0 + B.qjz[q]);
-                        continue;
-                    }
-                }
+                // (a wet batch whose bridges took the lanes was accumulated above)
                 if constexpr (A::enabled) {
                     if (!(b.delta[m] > 0.0)) {  // a bridge beyond contact (or d rounded up to R_i + R_j)
                         bridgedBeyondContact(m, FiL, TiL);
@@ -534,19 +583,6 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 h[1] = L.h1[m];
                 h[2] = L.h2[m];
                 actL[k] = 1;
-                if constexpr (kBridgeLanes<Law>) {
-                    if (bridgeLanes && B.vol[m] > 0.0) {  // a touching bridge: dry lane + bridge lane
-                        const int q = m;
-                        FiL += Vec3(L.fx[m] + B.fx[q], L.fy[m] + B.fy[q], L.fz[m] + B.fz[q]);
-                        FL[j] -= Vec3(L.fx[m] + B.fx[q], L.fy[m] + B.fy[q], L.fz[m] + B.fz[q]);
-                        TiL += Vec3(L.tix[m] - B.qix[q], L.tiy[m] - B.qiy[q], L.tiz[m] - B.qiz[q]);
-                        TL[j] -= Vec3(L.tjx[m] + B.qjx[q], L.tjy[m] + B.qjy[q], L.tjz[m] + B.qjz[q]);
-                        if (pairEv && -b.delta[m] >= B.sc[q]) pairEv->push_back(k);  // pending() (gap < 0: never)
-                        ++nclL;
-                        mrL = std::max(mrL, L.ratio[m]);
-                        continue;
-                    }
-                }
                 if constexpr (A::enabled) {
                     Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
                     Vec3 ti(L.tix[m], L.tiy[m], L.tiz[m]), tj(L.tjx[m], L.tjy[m], L.tjz[m]);

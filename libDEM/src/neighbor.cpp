@@ -133,7 +133,7 @@ void buildNeighbourListImpl(System::State& s, bool restoring, const std::vector<
     std::vector<Index> oldStart;
     std::vector<GlobalId> oldPartner;  // read for active pairs only
     std::vector<Index> oldNbr;
-    std::vector<double> oldHist;
+    HistoryVector oldHist;
     std::vector<std::uint8_t> oldActive;
     std::vector<Index> oldNearPos;
     std::vector<int> oldWallCount;

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstring>
 #include <memory>
+#include <new>
 
 #include <cstdint>
 #include <random>
@@ -22,6 +23,28 @@
 namespace dem {
 
 struct KernelSet;
+
+// Storage that starts on a cache line (64 B): the contact histories. With std::allocator a large
+// vector starts 16 B past a page (malloc's header), so a wet law's 8-double history (64 B per
+// listed pair) straddled two lines and every pair's history load touched both.
+template <class T>
+struct CacheLineAllocator {
+    using value_type = T;
+    static constexpr std::size_t kAlign = 64;
+    CacheLineAllocator() noexcept = default;
+    template <class U>
+    CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
+    T* allocate(std::size_t n) {
+        return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kAlign)));
+    }
+    void deallocate(T* q, std::size_t) noexcept { ::operator delete(q, std::align_val_t(kAlign)); }
+    template <class U>
+    bool operator==(const CacheLineAllocator<U>&) const noexcept { return true; }
+    template <class U>
+    bool operator!=(const CacheLineAllocator<U>&) const noexcept { return false; }
+};
+// H doubles per listed pair, each pair's history at k * H
+using HistoryVector = std::vector<double, CacheLineAllocator<double>>;
 
 // What the pair loop reads of a neighbour, packed in two cache lines (a gather copy of the
 // SoA arrays, refreshed before each force pass; the SoA arrays stay the state).
@@ -100,7 +123,7 @@ struct System::State {
     std::vector<Index> start;  // N+1
     std::vector<Index> nbr;
     std::vector<GlobalId> nbrId;  // the partner's global id per list pair (carries histories at the next build)
-    std::vector<double> hist;  // H per pair
+    HistoryVector hist;  // H per pair (cache-line aligned)
     std::vector<std::uint8_t> active;
     std::vector<Vec3> x0;      // positions at the last build
     bool needRebuild = true;
