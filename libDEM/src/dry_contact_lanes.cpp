@@ -56,8 +56,28 @@ struct Uniform {
     bool clip(int) const { return q.clip; }
 };
 
-template <NormalKind K, class Coef>
-inline void lanes(const PairBatch& b, DryLanes& L, int n, double dt, const Coef& C) {
+// no bridges: the dry law
+struct NoBridges {
+    static constexpr bool enabled = false;
+};
+struct WithBridges {
+    static constexpr bool enabled = true;
+    TouchingBridges t;
+};
+
+template <NormalKind K, class Coef, class Bridges = NoBridges>
+inline void lanes(const PairBatch& b, DryLanes& L, int n, double dt, const Coef& C, const Bridges& W = Bridges{}) {
+    // the bridges' inputs in locals (through the reference GCC did not vectorise the loop: the
+    // lanes' stores might alias them)
+    [[maybe_unused]] const double *bVol = nullptr, *bSc = nullptr, *bFc0 = nullptr;
+    [[maybe_unused]] double bCn = 0.0, bCt = 0.0;
+    if constexpr (Bridges::enabled) {
+        bVol = W.t.B->vol;
+        bSc = W.t.B->sc;
+        bFc0 = W.t.B->fc0;
+        bCn = W.t.cn;
+        bCt = W.t.ct;
+    }
 #pragma omp simd
     for (int m = 0; m < n; ++m) {
         const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
@@ -117,16 +137,47 @@ inline void lanes(const PairBatch& b, DryLanes& L, int n, double dt, const Coef&
         L.h1[m] = xy;
         L.h2[m] = xz;
         // addPairForce: f = fn n + ft, (n x ft), torques 0 - c_i (n x ft) and 0 + c_j (n x ft)
-        L.fx[m] = fn * nx + tx;
-        L.fy[m] = fn * ny + ty;
-        L.fz[m] = fn * nz + tz;
+        const double fx = fn * nx + tx, fy = fn * ny + ty, fz = fn * nz + tz;
         const double qx = ny * tz - nz * ty, qy = nz * tx - nx * tz, qz = nx * ty - ny * tx;
-        L.tix[m] = 0.0 - ci * qx;
-        L.tiy[m] = 0.0 - ci * qy;
-        L.tiz[m] = 0.0 - ci * qz;
-        L.tjx[m] = 0.0 + cj * qx;
-        L.tjy[m] = 0.0 + cj * qy;
-        L.tjz[m] = 0.0 + cj * qz;
+        const double tix = 0.0 - ci * qx, tiy = 0.0 - ci * qy, tiz = 0.0 - ci * qz;
+        const double tjx = 0.0 + cj * qx, tjy = 0.0 + cj * qy, tjz = 0.0 + cj * qz;
+        if constexpr (Bridges::enabled) {
+            // the touching bridge (liquidBridgeLanes with the kept values: capillary force at
+            // contact, h_eff = h_min coefficients; the same operations): fn n + ft, c_i (n x ft),
+            // c_j (n x ft), added as the accumulation added the two lane passes' results
+            const double gap = -delta;
+            double bn = -bFc0[m];
+            bn -= bCn * vn;  // both viscous forces on (touchingBridgesKept's callers check)
+            const double ct = -bCt;
+            double bx = ct * vtx, by = ct * vty, bz = ct * vtz;
+            const bool bridged = bVol[m] > 0.0;
+            const bool alive = bridged && gap < bSc[m];
+            bn = alive ? 0.0 + bn : 0.0;
+            bx = alive ? 0.0 + bx : 0.0;
+            by = alive ? 0.0 + by : 0.0;
+            bz = alive ? 0.0 + bz : 0.0;
+            const double Bfx = bn * nx + bx, Bfy = bn * ny + by, Bfz = bn * nz + bz;
+            const double bqx = ny * bz - nz * by, bqy = nz * bx - nx * bz, bqz = nx * by - ny * bx;
+            L.fx[m] = bridged ? fx + Bfx : fx;
+            L.fy[m] = bridged ? fy + Bfy : fy;
+            L.fz[m] = bridged ? fz + Bfz : fz;
+            L.tix[m] = bridged ? tix - ci * bqx : tix;
+            L.tiy[m] = bridged ? tiy - ci * bqy : tiy;
+            L.tiz[m] = bridged ? tiz - ci * bqz : tiz;
+            L.tjx[m] = bridged ? tjx + cj * bqx : tjx;
+            L.tjy[m] = bridged ? tjy + cj * bqy : tjy;
+            L.tjz[m] = bridged ? tjz + cj * bqz : tjz;
+        } else {
+            L.fx[m] = fx;
+            L.fy[m] = fy;
+            L.fz[m] = fz;
+            L.tix[m] = tix;
+            L.tiy[m] = tiy;
+            L.tiz[m] = tiz;
+            L.tjx[m] = tjx;
+            L.tjy[m] = tjy;
+            L.tjz[m] = tjz;
+        }
         L.ratio[m] = delta / std::min(L.ri[m], L.rj[m]);  // as the pair loop's overlap ratio
     }
 }
@@ -143,9 +194,20 @@ void dryContactLanesUniform(const PairBatch& b, DryLanes& L, int n, double dt, c
     lanes<K>(b, L, n, dt, Uniform<K>{LaneCoefficients<K>(c)});
 }
 
+template <NormalKind K>
+void dryContactLanesUniformWithBridges(const PairBatch& b, DryLanes& L, int n, double dt, const PairCoeffs& c,
+                                       const TouchingBridges& t) {
+    lanes<K>(b, L, n, dt, Uniform<K>{LaneCoefficients<K>(c)}, WithBridges{t});
+}
+
 template void dryContactLanes<NormalKind::Hertz>(const PairBatch&, DryLanes&, int, double);
 template void dryContactLanes<NormalKind::Linear>(const PairBatch&, DryLanes&, int, double);
 template void dryContactLanesUniform<NormalKind::Hertz>(const PairBatch&, DryLanes&, int, double, const PairCoeffs&);
 template void dryContactLanesUniform<NormalKind::Linear>(const PairBatch&, DryLanes&, int, double, const PairCoeffs&);
+
+template void dryContactLanesUniformWithBridges<NormalKind::Hertz>(const PairBatch&, DryLanes&, int, double,
+                                                                   const PairCoeffs&, const TouchingBridges&);
+template void dryContactLanesUniformWithBridges<NormalKind::Linear>(const PairBatch&, DryLanes&, int, double,
+                                                                    const PairCoeffs&, const TouchingBridges&);
 
 }  // namespace dem

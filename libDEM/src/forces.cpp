@@ -489,7 +489,28 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     for (int m = 0; m < n; ++m) oneType &= pairType[m] == type0;
                 }
             }
-            if (needDry && uniform) {
+            // the bridges in lanes when the batch has one pair of materials, else by the slot; a
+            // touching batch whose bridges all take the values kept for contact gets their force in
+            // the dry lanes (one lane pass, not two)
+            [[maybe_unused]] bool bridgeLanes = false, bridgesInDry = false;
+            if constexpr (kBridgeLanes<Law>) {
+                bridgeLanes = oneType && W && nBridged > 0;
+                const bridge::ViscousParams* vp = bridgeLanes ? &W->pair[type0].viscous : nullptr;
+                if (bridgeLanes && needDry && uniform && !beyond && vp->viscosity > 0.0 && vp->normal &&
+                    vp->tangential) {
+                    bridgesInDry = touchingBridgesKept(b, L, B, n, vp->min_gap, W->contactViscous[type0]);
+                    if (bridgesInDry) {
+                        TouchingBridges tb;
+                        tb.B = &B;
+                        tb.cn = W->contactViscous[type0].cn;
+                        tb.ct = W->contactViscous[type0].ct;
+                        dryContactLanesUniformWithBridges<NL::kind>(b, L, n, dt, C[type0], tb);
+                    }
+                }
+            }
+            if (bridgesInDry) {
+                // (done above)
+            } else if (needDry && uniform) {
                 dryContactLanesUniform<NL::kind>(b, L, n, dt, C[type0]);
             } else if (needDry) {
                 for (int m = 0; m < n; ++m) setLaneCoefficients<NL::kind>(L, m, C[pairType[m]]);
@@ -499,11 +520,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 }
                 dryContactLanes<NL::kind>(b, L, n, dt);
             }
-            // the bridges in lanes when the batch has one pair of materials, else by the slot
-            [[maybe_unused]] bool bridgeLanes = false;
             if constexpr (kBridgeLanes<Law>) {
-                bridgeLanes = oneType && W && nBridged > 0;
-                if (bridgeLanes)
+                if (bridgeLanes && !bridgesInDry)
                     liquidBridgeLanes(b, L, B, n, W->pair[type0], W->cosTheta[type0], W->contactViscous[type0]);
             }
             if constexpr (kBridgeLanes<Law>) {
@@ -540,7 +558,14 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                         h[1] = L.h1[m];
                         h[2] = L.h2[m];
                         actL[k] = 1;
-                        if (B.vol[m] > 0.0) {  // a touching bridge: dry lane + bridge lane
+                        if (bridgesInDry && B.vol[m] > 0.0) {  // a touching bridge, its force in L's
+                            const Vec3 fc(L.fx[m], L.fy[m], L.fz[m]);
+                            FiL += fc;
+                            FL[j] -= fc;
+                            TiL += Vec3(L.tix[m], L.tiy[m], L.tiz[m]);
+                            TL[j] -= Vec3(L.tjx[m], L.tjy[m], L.tjz[m]);
+                            // pending(): gap >= s_c never holds for a touching bridge
+                        } else if (B.vol[m] > 0.0) {  // a touching bridge: dry lane + bridge lane
                             FiL += Vec3(L.fx[m] + B.fx[m], L.fy[m] + B.fy[m], L.fz[m] + B.fz[m]);
                             FL[j] -= Vec3(L.fx[m] + B.fx[m], L.fy[m] + B.fy[m], L.fz[m] + B.fz[m]);
                             TiL += Vec3(L.tix[m] - B.qix[m], L.tiy[m] - B.qiy[m], L.tiz[m] - B.qiz[m]);

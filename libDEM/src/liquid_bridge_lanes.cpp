@@ -19,6 +19,25 @@
 
 namespace dem {
 
+namespace {
+// bridge::effective_radius of two spheres, as the lanes compute it
+inline double laneEffectiveRadius(double ri, double rj) { return 2.0 * ri * rj / (ri + rj); }
+}  // namespace
+
+bool touchingBridgesKept(const PairBatch& b, const DryLanes& L, const BridgeLanes& B, int n, double hMin,
+                         const bridge::ContactViscous& cv) {
+    const double cvR = cv.Rstar;
+    int off = 0;
+#pragma omp simd reduction(+ : off)
+    for (int m = 0; m < n; ++m) {
+        const double R = laneEffectiveRadius(L.ri[m], L.rj[m]);
+        const double gap = -b.delta[m];
+        const bool kept = gap <= 0.0 && B.fc0[m] > 0.0 && gap <= hMin && 0.5 * R == cvR;  // notCached, notKnown
+        off += !(b.delta[m] > 0.0) || (B.vol[m] > 0.0 && !kept);
+    }
+    return off == 0;
+}
+
 void liquidBridgeLanes(const PairBatch& b, const DryLanes& L, BridgeLanes& B, int n, const bridge::WetContactParams& p,
                        double cosTheta, const bridge::ContactViscous& cv) {
     const bool willett = p.capillary.model == bridge::CapillaryModel::Willett;
@@ -35,7 +54,7 @@ void liquidBridgeLanes(const PairBatch& b, const DryLanes& L, BridgeLanes& B, in
 #pragma omp simd reduction(+ : notCached, notKnown)
     for (int m = 0; m < n; ++m) {
         const double ri = L.ri[m], rj = L.rj[m];
-        const double R = 2.0 * ri * rj / (ri + rj);
+        const double R = laneEffectiveRadius(ri, rj);
         B.R[m] = R;
         const double gap = -b.delta[m];
         const bool bridged = B.vol[m] > 0.0;

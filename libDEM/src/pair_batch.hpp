@@ -76,10 +76,32 @@ void dryContactLanes(const PairBatch& b, DryLanes& L, int n, double dt);
 template <NormalKind K>
 void dryContactLanesUniform(const PairBatch& b, DryLanes& L, int n, double dt, const PairCoeffs& c);
 
+// The liquid bridges of a batch of touching pairs that all take the values kept for contact (the
+// capillary force at contact, the viscous coefficients of h_eff = h_min; touchingBridgesKept),
+// with both viscous forces on (the paper's model; GCC does not vectorise a select on a switch):
+// dryContactLanesUniformWithBridges adds each lane's bridge force to its dry force in the same
+// loop, with liquidBridgeLanes' expressions (the same bits), instead of a second lane pass.
+struct TouchingBridges {
+    const BridgeLanes* B = nullptr;  // vol, sc, fc0 per lane
+    double cn = 0.0, ct = 0.0;       // the kept viscous coefficients (bridge::ContactViscous)
+};
+
+// dryContactLanesUniform, then lane m's force and torques with its bridge's (volume > 0): the
+// accumulation adds L's force alone
+template <NormalKind K>
+void dryContactLanesUniformWithBridges(const PairBatch& b, DryLanes& L, int n, double dt, const PairCoeffs& c,
+                                       const TouchingBridges& t);
+
 namespace bridge {
 struct WetContactParams;
 struct ContactViscous;
 }  // namespace bridge
+
+// Whether every lane of the batch touches (delta > 0) and every lane with a bridge takes the values
+// kept for contact: its capillary force at contact (> 0) and, gap <= h_min, the viscous coefficients
+// kept for its R* (liquidBridgeLanes' tests, liquid_bridge_lanes.cpp).
+bool touchingBridgesKept(const PairBatch& b, const DryLanes& L, const BridgeLanes& B, int n, double hMin,
+                         const bridge::ContactViscous& cv);
 
 // The force of the bridges in lanes 0..n-1 of batch b (pass 2 done, the dry lanes' velocities and
 // radii gathered), every lane of one pair of materials: wet_slot_force's expressions lane by lane

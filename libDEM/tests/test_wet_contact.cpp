@@ -553,3 +553,77 @@ TEST(WetContact, WetSlotSwitchedOffGivesTheDryBitsInAHopper) {
     std::printf("wet slot off: %zu particles left in the hopper, %zu out, %ld contacts: bitwise equal to dry\n",
                 dry.size(), dry.outletLog().size(), dry.diagnostics().contacts);
 }
+
+// The lane paths of the liquid-bridge law without rolling resistance (forces.cpp: the bridge lanes,
+// the touching bridges in the dry lanes, the beyond-contact batch) against the slot path: the same
+// wet hopper with one material, and with two materials of identical properties assigned in turn,
+// whose batches mix pairs of materials and so take the slot path for their bridges
+// (wetContactAtLane, bridgedBeyondContact). Every path computes the same operations, so both runs
+// must stay bitwise equal through settling, formations, discharge and ruptures.
+TEST(WetContact, BridgeLanesGiveTheSlotPathsBitsInAHopper) {
+    auto run = [](bool twoMaterials) {
+        const double E = 2.7e6, r = 1e-3;
+        SystemConfig cfg;
+        cfg.threads = 1;
+        cfg.model = {"hertz", "hertzMindlin", "none", "liquidBridge"};
+        cfg.skin = 0.4e-3;
+        cfg.dt = 0.2 * System::rayleighTime(r, 7400, E, 0.3);
+        cfg.log = [](const std::string&) {};
+        cfg.wet.capillary = "willett";
+        cfg.wet.waterContent = 0.1;
+        System sys(cfg);
+        const int a = sys.materials().add({"steel", E, 0.3, 7400});
+        const int b = sys.materials().add({"steelToo", E, 0.3, 7400});
+        const int wallMat = sys.materials().add({"wall", E, 0.3, 7400});
+        PairProperties pp;
+        pp.friction = 0.3;
+        pp.restitution = 0.5;
+        sys.materials().setDefaultPair(pp);
+        HopperGeometry hg;
+        hg.cylinderRadius = 0.015;
+        hg.halfAngle = 30.0 * pi / 180.0;
+        hg.orificeRadius = 0.005;
+        hg.cylinderHeight = 0.03;
+        hg.segments = 24;
+        hg.maxStripHeight = 0.005;
+        const TriangleMesh mesh = makeConicalHopperMesh(hg);
+        sys.walls().addTriangleMesh(mesh.vertices, mesh.triangles, wallMat, "hopper");
+        const int gate = sys.walls().addDisc(Vec3(0, 0, 0), Vec3::UnitZ(), 0.0, 0.008, wallMat, "gate");
+        sys.addOutlet(Region::box(Vec3(-1, -1, -1), Vec3(1, 1, -0.02)), "below");
+        // equal spheres on a jittered lattice in the cylinder (the same in both runs)
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> jit(-0.2e-3, 0.2e-3);
+        int n = 0;
+        for (int k = 0; k < 12 && n < 480; ++k)
+            for (int i = -6; i <= 6; ++i)
+                for (int j = -6; j <= 6; ++j) {
+                    const Vec3 x(i * 2.3e-3 + jit(rng), j * 2.3e-3 + jit(rng), hg.coneHeight() + 2e-3 + k * 2.3e-3);
+                    if (x.head<2>().norm() > hg.cylinderRadius - 1.5e-3 || n >= 480) continue;
+                    sys.addParticle(x, r, twoMaterials && n % 2 ? b : a);
+                    ++n;
+                }
+        sys.step(2000);
+        sys.setWallActive(gate, false);
+        sys.step(1500);
+        return sys;
+    };
+    System one = run(false), two = run(true);
+    const WetDiagnostics d1 = one.wetDiagnostics(), d2 = two.wetDiagnostics();
+    std::printf("bridge lanes vs slot path: %zu particles left, %zu out; formations %ld / %ld, ruptures %ld / %ld, "
+                "bridges %ld / %ld\n",
+                one.size(), one.outletLog().size(), d1.formations, d2.formations, d1.ruptures, d2.ruptures,
+                d1.bridges, d2.bridges);
+    EXPECT_GT(one.outletLog().size(), 5u);  // the scene discharges
+    EXPECT_GT(d1.bridges, 500);             // touching bridges
+    EXPECT_GT(d1.ruptures, 20);             // stretched beyond contact until they rupture
+    EXPECT_EQ(d1.formations, d2.formations);
+    EXPECT_EQ(d1.ruptures, d2.ruptures);
+    ASSERT_EQ(one.size(), two.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        ASSERT_EQ(one.particles().id[i], two.particles().id[i]);
+        ASSERT_EQ(std::memcmp(one.particles().x[i].data(), two.particles().x[i].data(), 24), 0) << i;
+        ASSERT_EQ(std::memcmp(one.particles().v[i].data(), two.particles().v[i].data(), 24), 0) << i;
+        ASSERT_EQ(std::memcmp(one.particles().omega[i].data(), two.particles().omega[i].data(), 24), 0) << i;
+        ASSERT_EQ(one.particles().liquid[i], two.particles().liquid[i]) << i;
+    }
+}
