@@ -258,12 +258,15 @@ DEM_INLINE void addPairForce(const ContactGeometry& g, const ContactForce& cf, d
 // per pair. With the AVX-512 pass 1 the pairs beyond contact are evaluated in their own batch
 // (rowLanes), so a particle's force sums its pairs in another order than the list's: the same
 // forces to round-off, and the serial pass sorts pairEv back into list order (wetPostForces).
-template <class Law>
+// Stride: the history doubles per contact in the arrays (Law's own, or a wet law's when its dry
+// law runs a scene without liquid: forcesWithoutLiquid).
+template <class Law, int Stride = Law::historySize>
 void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRatio,
                      [[maybe_unused]] const void* user, [[maybe_unused]] std::vector<Index>* pairEv) {
     using NL = typename Law::Normal;
     using A = typename Law::Adhesion;
-    constexpr int H = Law::historySize;
+    static_assert(Stride >= Law::historySize, "a contact's history fits in its stride");
+    constexpr int H = Stride;
     [[maybe_unused]] constexpr int HA = Law::historyT + Law::historyR;  // adhesion part of the history
     Particles& p = s.p;
     const Index N = static_cast<Index>(p.size());
@@ -760,10 +763,11 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
 #pragma omp barrier
 }
 
-template <class Law>
+template <class Law, int Stride = Law::historySize>
 void forcesKernel(System::State& s) {
     using A = typename Law::Adhesion;
-    constexpr int H = Law::historySize;
+    static_assert(Stride >= Law::historySize, "a contact's history fits in its stride");
+    constexpr int H = Stride;
     constexpr int MW = System::State::maxWall;
     Particles& p = s.p;
     const Index N = static_cast<Index>(p.size());
@@ -838,7 +842,7 @@ void forcesKernel(System::State& s) {
         }
 
         // particle-particle
-        pairLoopBatched<Law>(s, F, T, nc, maxRatio, user, pairEv);
+        pairLoopBatched<Law, Stride>(s, F, T, nc, maxRatio, user, pairEv);
 
         // particle-wall: the wall is body j with infinite radius and mass
         std::vector<WallContactPoint>& buf = s.qBuf[t];
@@ -1091,12 +1095,28 @@ double energyKernel(const System::State& s) {
     return e;
 }
 
+// A wet law's dry law (the same slots, adhesion none) on the wet law's history layout: the force
+// pass of a scene that holds no liquid (System::step decides), whose results are the dry law's
+// (test WetContact.WetSlotSwitchedOffGivesTheDryBitsInAHopper), at the dry law's cost.
+template <class Law>
+KernelForces withoutLiquid() {
+    using A = typename Law::Adhesion;
+    if constexpr (A::enabled) {
+        using Dry = ContactLaw<typename Law::Normal, typename Law::Tangential, typename Law::Rolling, AdhesionNone>;
+        static_assert(Dry::historyT + Dry::historyR == Law::historyT + Law::historyR,
+                      "the dry part of the history leads in both laws");
+        return &forcesKernel<Dry, Law::historySize>;
+    } else {
+        return nullptr;
+    }
+}
+
 template <class N, class T, class R, class A>
 const KernelSet& kernelFor() {
     using Law = ContactLaw<N, T, R, A>;
     static const KernelSet k{N::name,          T::name,   R::name, A::name, Law::historySize,
                              Law::historyT + Law::historyR, A::enabled,
-                             &forcesKernel<Law>, &energyKernel<Law>, &A::range,
+                             &forcesKernel<Law>, withoutLiquid<Law>(), &energyKernel<Law>, &A::range,
                              &networkKernel<Law>};
     return k;
 }

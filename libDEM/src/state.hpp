@@ -214,6 +214,7 @@ struct System::State {
 };
 
 // The law-specific entry points, one set per slot combination.
+using KernelForces = void (*)(System::State&);
 struct KernelSet {
     const char* normal;
     const char* tangential;
@@ -222,7 +223,10 @@ struct KernelSet {
     int historySize;
     int adhesionOffset;  // first adhesion double of a contact's history
     bool adhesionEnabled;
-    void (*forces)(System::State&);
+    KernelForces forces;
+    // a wet law's force pass for a scene without liquid (no bridge, no film that can form one, no
+    // lubrication model): its dry law on the same history layout; null for the dry laws
+    KernelForces forcesWithoutLiquid;
     double (*elasticEnergy)(const System::State&);
     double (*range)(const PairCoeffs&, double, double);
     // the contacts (whose contact point lies in the region, if one is given) with their forces
@@ -298,6 +302,10 @@ const KernelSet& selectKernel(const ContactModel& m);
 void wetSetup(System::State& s);
 void wetPostForces(System::State& s);
 void wetDetachRemoved(System::State& s);
+// Whether a wet scene holds no liquid that can act: no live bridge (formations = ruptures), no
+// film that can form one (WetRuntime::formable), no lubrication model (films change the friction).
+// Then the force pass may run the law's dry law (KernelSet::forcesWithoutLiquid): the same results.
+bool wetSceneHoldsNoLiquid(const System::State& s);
 void wetWallDeactivated(System::State& s, int wall);  // its bridges rupture (liquid back to the films)
 void wetUpdateRange(System::State& s, double pairReach, double wallReach);
 void wetFilmOfNewParticle(System::State& s, Index i);

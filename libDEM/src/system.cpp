@@ -541,7 +541,16 @@ void System::step(long n) {
         if (s.wet && s.toRemove.size() > s.wet->detached) wetDetachRemoved(s);
         if (s.needRebuild || (s.lastMaxDisp + s.wallDisp > 0.5 * s.skin && !listStillValid(s))) buildNeighbourList(s);
         if (s.wet && s.toRemove.empty()) s.wet->detached = 0;
-        s.kernel->forces(s);
+        if (s.wet && s.kernel->forcesWithoutLiquid && s.cfg.dryPassWithoutLiquid && wetSceneHoldsNoLiquid(s)) {
+            // a wet law in a scene without liquid (w = 0, or every film below the formation
+            // threshold, and no bridge): the dry law's pass, the wet law's results at the dry cost
+            s.wet->rt.liquid = p.liquid.data();  // (as the wet pass sets it for the serial pass)
+            for (auto& e : s.wet->pairEvents) e.clear();
+            for (auto& e : s.wet->wallEvents) e.clear();
+            s.kernel->forcesWithoutLiquid(s);
+        } else {
+            s.kernel->forces(s);
+        }
         if (s.wet) wetPostForces(s);  // bridge formation and rupture, serial, in list order
         // second half kick, deferred into the next step's first loop when it may be
         const bool insertersDone = std::all_of(s.inserters.begin(), s.inserters.end(),

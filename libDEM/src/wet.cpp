@@ -316,6 +316,18 @@ void wetPostForces(System::State& s) {
     wetUpdateRange(s, pairReach, wallReach);
 }
 
+bool wetSceneHoldsNoLiquid(const System::State& s) {
+    const WetState& w = *s.wet;
+    if (w.rt.lubrication) return false;            // the films set the sliding friction
+    if (w.formations != w.ruptures) return false;  // live bridges (pair and wall)
+    const Particles& p = s.p;
+    const double* L = p.liquid.data();
+    const double* R = p.radius.data();
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (L[i] > 0.0 && w.rt.formable(L[i], R[i])) return false;  // a film that can form a bridge
+    return true;
+}
+
 void wetDetachRemoved(System::State& s) {
     WetState& w = *s.wet;
     if (s.toRemove.size() <= w.detached) return;

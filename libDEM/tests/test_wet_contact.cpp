@@ -43,9 +43,11 @@ System twoSpheres(const std::string& capillary, double gap, bool viscous, double
 
 // Scene: a box with a floor, poured wet particles; outlets are added by the tests.
 System wetScene(int threads, long count, double w, const std::string& capillary = "willett",
-                const std::string& split = "asContributed", double skin = 0.0, bool candidates = true) {
+                const std::string& split = "asContributed", double skin = 0.0, bool candidates = true,
+                bool dryPassWithoutLiquid = true) {
     using namespace dem;
     SystemConfig cfg;
+    cfg.dryPassWithoutLiquid = dryPassWithoutLiquid;
     cfg.skin = skin;
     cfg.contactCandidates = candidates;
     cfg.threads = threads;
@@ -626,4 +628,45 @@ TEST(WetContact, BridgeLanesGiveTheSlotPathsBitsInAHopper) {
         ASSERT_EQ(std::memcmp(one.particles().omega[i].data(), two.particles().omega[i].data(), 24), 0) << i;
         ASSERT_EQ(one.particles().liquid[i], two.particles().liquid[i]) << i;
     }
+}
+
+// A wet law in a scene without liquid runs its dry law's force pass (SystemConfig::
+// dryPassWithoutLiquid): poured dry, then wetted (setWaterContent), the scene gives the bits of the
+// run that takes the wet pass throughout - before the water (no bridge can form), and after it,
+// when the wet pass takes over. The live-bridge count the switch reads (formations - ruptures)
+// equals the bridges present, pair and wall, through outlet removals.
+TEST(WetContact, SceneWithoutLiquidTakesTheDryPassAndTheWetOneOnceWetted) {
+    System a = wetScene(1, 300, 0.0), b = wetScene(1, 300, 0.0, "willett", "asContributed", 0.0, true, false);
+    // a drain in one corner of the floor: particles (and their liquid) leave through it
+    for (System* s : {&a, &b}) s->addOutlet(Region::box(Vec3(-1, -1, -1), Vec3(0.003, 0.003, 0.0015)), "drain");
+    auto same = [&](const char* when) {
+        ASSERT_EQ(a.size(), b.size()) << when;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            ASSERT_EQ(std::memcmp(a.particles().x[i].data(), b.particles().x[i].data(), 24), 0) << when << " " << i;
+            ASSERT_EQ(std::memcmp(a.particles().omega[i].data(), b.particles().omega[i].data(), 24), 0) << when;
+            ASSERT_EQ(a.particles().liquid[i], b.particles().liquid[i]) << when;
+        }
+    };
+    a.step(2500);
+    b.step(2500);
+    same("dry");
+    EXPECT_EQ(a.wetDiagnostics().formations, 0);
+    EXPECT_GT(a.diagnostics().contacts, 50);
+    for (System* s : {&a, &b}) s->setWaterContent(0.1);
+    for (int chunk = 0; chunk < 4; ++chunk) {
+        a.step(1000);
+        b.step(1000);
+        same("wet");
+        const WetDiagnostics d = a.wetDiagnostics();
+        EXPECT_EQ(d.formations - d.ruptures, d.bridges + d.wallBridges) << "chunk " << chunk;
+    }
+    const WetDiagnostics da = a.wetDiagnostics(), db = b.wetDiagnostics();
+    std::printf("dry pass without liquid: %zu particles (%zu out), then wetted: formations %ld / %ld, ruptures %ld, "
+                "bridges %ld + %ld at the walls\n",
+                a.size(), a.outletLog().size(), da.formations, db.formations, da.ruptures, da.bridges, da.wallBridges);
+    EXPECT_GT(da.formations, 100);
+    EXPECT_GT(da.ruptures, 10);
+    EXPECT_GT(da.wallBridges, 0);
+    EXPECT_EQ(da.formations, db.formations);
+    EXPECT_EQ(da.ruptures, db.ruptures);
 }
