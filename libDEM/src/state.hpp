@@ -304,7 +304,9 @@ void wetPostForces(System::State& s);
 void wetDetachRemoved(System::State& s);
 // Whether a wet scene holds no liquid that can act: no live bridge (formations = ruptures), no
 // film that can form one (WetRuntime::formable), no lubrication model (films change the friction).
-// Then the force pass may run the law's dry law (KernelSet::forcesWithoutLiquid): the same results.
+// Then the force pass may run the law's dry law (KernelSet::forcesWithoutLiquid): the wet pass's
+// results (bitwise but for a row whose beyond-contact batch flushes within it, forces.cpp rowLanes:
+// round-off). The scan of the films is serial, O(N) per step while no bridge lives.
 bool wetSceneHoldsNoLiquid(const System::State& s);
 void wetWallDeactivated(System::State& s, int wall);  // its bridges rupture (liquid back to the films)
 void wetUpdateRange(System::State& s, double pairReach, double wallReach);

@@ -462,9 +462,12 @@ TEST(WetContact, RestartWithManyBridgesBeyondTheDryReachReproducesTheRun) {
     EXPECT_GT(a.bridges, 100);
 }
 
+// (the wet pass itself: dryPassWithoutLiquid off; the dry law's pass that the default takes here
+// is compared with it in SceneWithoutLiquidTakesTheDryPassAndTheWetOneOnceWetted)
 TEST(WetContact, WetLawWithoutLiquidGivesTheDryBits) {
     auto run = [](const std::string& adhesion) {
         SystemConfig cfg;
+        cfg.dryPassWithoutLiquid = false;
         cfg.model = {"hertz", "hertzMindlin", "epsd", adhesion};
         cfg.log = [](const std::string&) {};
         System sys(cfg);
@@ -495,12 +498,17 @@ TEST(WetContact, WetLawWithoutLiquidGivesTheDryBits) {
 // gate switched off mid-run, an outlet), on 1 thread, run (a) with the dry law, (b) with the
 // liquid-bridge law and no liquid, (c) with the dry law and a wet configuration (films given,
 // adhesion none). Positions, velocities and spins must agree bitwise.
+// (the wet law's runs take the wet pass: dryPassWithoutLiquid off, else the scene without liquid
+// would run the dry law's pass and the test would compare it with itself; rolling epsd (the slot
+// path) and none (the lanes))
 TEST(WetContact, WetSlotSwitchedOffGivesTheDryBitsInAHopper) {
-    auto run = [](const std::string& adhesion, double water) {
+  for (const std::string rolling : {"epsd", "none"}) {
+    auto run = [&rolling](const std::string& adhesion, double water, bool dryPass = false) {
         const double E = 2.7e6, d = 2e-3;
         SystemConfig cfg;
         cfg.threads = 1;
-        cfg.model = {"hertz", "hertzMindlin", "epsd", adhesion};
+        cfg.dryPassWithoutLiquid = dryPass;
+        cfg.model = {"hertz", "hertzMindlin", rolling, adhesion};
         cfg.skin = 0.4e-3;
         cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);
         cfg.log = [](const std::string&) {};
@@ -537,11 +545,12 @@ TEST(WetContact, WetSlotSwitchedOffGivesTheDryBitsInAHopper) {
         sys.step(1200);
         return sys;
     };
-    System dry = run("none", 0.0), off = run("liquidBridge", 0.0), films = run("none", 0.1);
+    System dry = run("none", 0.0), off = run("liquidBridge", 0.0), films = run("none", 0.1),
+           offDryPass = run("liquidBridge", 0.0, true);
     EXPECT_GT(dry.outletLog().size(), 5u);  // the scene discharges
     EXPECT_GT(dry.diagnostics().contacts, 100);
     EXPECT_GT(films.particles().liquid[0], 0.0);  // (c) carries films, inert
-    for (const System* o : {&off, &films}) {
+    for (const System* o : {&off, &films, &offDryPass}) {
         ASSERT_EQ(dry.size(), o->size());
         EXPECT_EQ(dry.outletLog().size(), o->outletLog().size());
         EXPECT_EQ(dry.diagnostics().contacts, o->diagnostics().contacts);
@@ -552,8 +561,10 @@ TEST(WetContact, WetSlotSwitchedOffGivesTheDryBitsInAHopper) {
             ASSERT_EQ(std::memcmp(dry.particles().omega[i].data(), o->particles().omega[i].data(), 24), 0) << i;
         }
     }
-    std::printf("wet slot off: %zu particles left in the hopper, %zu out, %ld contacts: bitwise equal to dry\n",
-                dry.size(), dry.outletLog().size(), dry.diagnostics().contacts);
+    std::printf("wet slot off (rolling %s): %zu particles left in the hopper, %zu out, %ld contacts: bitwise equal "
+                "to dry\n",
+                rolling.c_str(), dry.size(), dry.outletLog().size(), dry.diagnostics().contacts);
+  }
 }
 
 // The lane paths of the liquid-bridge law without rolling resistance (forces.cpp: the bridge lanes,
@@ -650,6 +661,7 @@ TEST(WetContact, SceneWithoutLiquidTakesTheDryPassAndTheWetOneOnceWetted) {
     a.step(2500);
     b.step(2500);
     same("dry");
+    ASSERT_FALSE(::testing::Test::HasFatalFailure());
     EXPECT_EQ(a.wetDiagnostics().formations, 0);
     EXPECT_GT(a.diagnostics().contacts, 50);
     for (System* s : {&a, &b}) s->setWaterContent(0.1);
@@ -657,6 +669,7 @@ TEST(WetContact, SceneWithoutLiquidTakesTheDryPassAndTheWetOneOnceWetted) {
         a.step(1000);
         b.step(1000);
         same("wet");
+        ASSERT_FALSE(::testing::Test::HasFatalFailure());
         const WetDiagnostics d = a.wetDiagnostics();
         EXPECT_EQ(d.formations - d.ruptures, d.bridges + d.wallBridges) << "chunk " << chunk;
     }

@@ -89,7 +89,9 @@ struct SystemConfig {
                                       // used by the AVX-512 pass 1 only (contactCandidatesSupported())
     bool dryPassWithoutLiquid = true; // a liquid-bridge law in a scene without liquid (no bridge, no film
                                       // that can form one, no lubrication model) runs its dry law's force
-                                      // pass: the same results at the dry cost (false: the wet pass always)
+                                      // pass: the wet pass's results (bitwise, unless a row's bridged-pairs
+                                      // batch flushes within the row: round-off) at the dry cost (false:
+                                      // the wet pass always)
     double maxOverlapRatio = 0.5;     // guard: stop when delta / min(R_i, R_j) exceeds this
     int threads = 0;                  // OpenMP threads; 0: omp_get_max_threads()
     int minParticlesPerThread = 2000; // use fewer threads on small scenes (thread start-up and barriers cost more)
