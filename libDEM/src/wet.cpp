@@ -499,6 +499,7 @@ WetDiagnostics System::wetDiagnostics() const {
     const double g = s.cfg.gravity.norm();
     std::vector<std::pair<std::size_t, std::size_t>> pairs;
     double sumRatio = 0.0;
+    std::vector<double> ratios;  // F / W per bridge (with a weight)
     if (s.start.size() == s.listN + 1 && s.listN <= p.size()) {
         for (std::size_t i = 0; i < s.listN; ++i)
             for (Index k = s.start[i]; k < s.start[i + 1]; ++k) {
@@ -517,6 +518,7 @@ WetDiagnostics System::wetDiagnostics() const {
                 if (weight > 0.0) {
                     d.maxBridgeToWeight = std::max(d.maxBridgeToWeight, F / weight);
                     sumRatio += F / weight;
+                    ratios.push_back(F / weight);
                 }
             }
     }
@@ -524,6 +526,25 @@ WetDiagnostics System::wetDiagnostics() const {
         for (int m = 0; m < s.wallCount[q]; ++m)
             if (s.wallHist[(q * State::maxWall + m) * H + off] > 0.0) ++d.wallBridges;
     d.meanBridgeToWeight = d.bridges > 0 ? sumRatio / d.bridges : 0.0;
+    if (!ratios.empty()) {
+        std::sort(ratios.begin(), ratios.end());
+        const std::size_t n = ratios.size();
+        // nearest rank: the smallest value with at least q n values at or below it
+        auto quantile = [&](double q) {
+            const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(n)));
+            return ratios[std::min(n, std::max<std::size_t>(rank, 1)) - 1];
+        };
+        d.minBridgeToWeight = ratios.front();
+        d.p10BridgeToWeight = quantile(0.1);
+        d.medianBridgeToWeight = quantile(0.5);
+        d.p90BridgeToWeight = quantile(0.9);
+        const double edges[5] = {0.01, 0.1, 1.0, 10.0, 100.0};
+        for (double r : ratios) {
+            std::size_t bin = 0;
+            while (bin < 5 && r >= edges[bin]) ++bin;
+            ++d.bridgeToWeightDecades[bin];
+        }
+    }
     const bridge::ClusterStats cs = bridge::bridge_clusters(p.size(), pairs);
     d.clusters = cs.clusters;
     d.largestCluster = cs.largest;

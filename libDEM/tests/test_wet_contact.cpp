@@ -683,3 +683,65 @@ TEST(WetContact, SceneWithoutLiquidTakesTheDryPassAndTheWetOneOnceWetted) {
     EXPECT_EQ(da.formations, db.formations);
     EXPECT_EQ(da.ruptures, db.ruptures);
 }
+
+// The distribution of capillary force over the lighter particle's weight (WetDiagnostics): one
+// bridge gives min = quantiles = max = F / W with F the model's force at the pair's gap and volume;
+// a settled wet bed gives ordered quantiles and a histogram that counts every bridge.
+TEST(WetContact, BridgeForceOverWeightDistribution) {
+    SystemConfig cfg;
+    cfg.model = {"hertz", "hertzMindlin", "none", "liquidBridge"};
+    cfg.log = [](const std::string&) {};
+    cfg.wet.capillary = "willett";
+    cfg.wet.surfaceTension = 0.06;
+    cfg.wet.contactAngle = 0.2;
+    cfg.wet.waterContent = 0.1;
+    System sys(cfg);
+    sys.materials().add({"steel", 2.7e6, 0.3, 7400});
+    sys.addParticle(Vec3(0, 0, 0), R, 0);
+    sys.addParticle(Vec3(2 * R - 1e-7, 0, 0), R, 0);
+    sys.step(1);  // touching: a bridge forms (both fall freely; the gap is measured after the step)
+    sys.particles().x[1] = Vec3(2 * R + 0.05 * R, 0, 0);
+    sys.invalidateNeighbours();
+    sys.step(1);
+    const WetDiagnostics d = sys.wetDiagnostics();
+    ASSERT_EQ(d.bridges, 1);
+    const auto cs = sys.contacts();
+    ASSERT_EQ(cs.size(), 1u);
+    bridge::CapillaryParams cp;
+    cp.model = bridge::CapillaryModel::Willett;
+    cp.surface_tension = 0.06;
+    cp.contact_angle = 0.2;
+    const Particles& p = sys.particles();
+    const double gap = (p.x[1] - p.x[0]).norm() - 2 * R;
+    ASSERT_GT(gap, 0.04 * R);
+    const double F = bridge::capillary_force(cp, bridge::effective_radius(R, R), gap, cs[0].history[3]);
+    const double ratio = F / (sys.particles().mass[0] * 9.81);
+    std::printf("one bridge: F / W = %.4f (min %.4f, median %.4f, max %.4f)\n", ratio, d.minBridgeToWeight,
+                d.medianBridgeToWeight, d.maxBridgeToWeight);
+    for (double v : {d.minBridgeToWeight, d.p10BridgeToWeight, d.medianBridgeToWeight, d.p90BridgeToWeight,
+                     d.maxBridgeToWeight, d.meanBridgeToWeight})
+        EXPECT_LT(rel(v, ratio), 1e-12);
+    ASSERT_GT(ratio, 1.0);  // 1 mm steel: the bridge outweighs the particle (decade [1, 10))
+    ASSERT_LT(ratio, 10.0);
+    EXPECT_EQ(d.bridgeToWeightDecades[3], 1);
+
+    System bed = wetScene(1, 300, 0.1);
+    bed.step(3000);
+    const WetDiagnostics b = bed.wetDiagnostics();
+    long counted = 0;
+    for (long c : b.bridgeToWeightDecades) counted += c;
+    std::printf("bed: %ld bridges, F / W min %.3f, p10 %.3f, median %.3f, p90 %.3f, max %.3f, mean %.3f; per decade "
+                "%ld %ld %ld %ld %ld %ld\n",
+                b.bridges, b.minBridgeToWeight, b.p10BridgeToWeight, b.medianBridgeToWeight, b.p90BridgeToWeight,
+                b.maxBridgeToWeight, b.meanBridgeToWeight, b.bridgeToWeightDecades[0], b.bridgeToWeightDecades[1],
+                b.bridgeToWeightDecades[2], b.bridgeToWeightDecades[3], b.bridgeToWeightDecades[4],
+                b.bridgeToWeightDecades[5]);
+    EXPECT_GT(b.bridges, 100);
+    EXPECT_EQ(counted, b.bridges);
+    EXPECT_LE(b.minBridgeToWeight, b.p10BridgeToWeight);
+    EXPECT_LE(b.p10BridgeToWeight, b.medianBridgeToWeight);
+    EXPECT_LE(b.medianBridgeToWeight, b.p90BridgeToWeight);
+    EXPECT_LE(b.p90BridgeToWeight, b.maxBridgeToWeight);
+    EXPECT_GE(b.meanBridgeToWeight, b.minBridgeToWeight);
+    EXPECT_LE(b.meanBridgeToWeight, b.maxBridgeToWeight);
+}

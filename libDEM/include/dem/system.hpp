@@ -23,6 +23,7 @@
 
 #include <functional>
 #include <memory>
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -137,6 +138,12 @@ struct WetDiagnostics {
     std::size_t largestCluster = 0;
     double maxBridgeToWeight = 0;   // largest capillary force of a bridge / weight of its lighter particle
     double meanBridgeToWeight = 0;
+    // the distribution of that ratio over the particle-particle bridges (the paper, Section 3.3,
+    // quotes its range: 0.36-1.06 for 1 mm steel particles, 0.01-0.042 the other way round for 2 mm):
+    // smallest, the 10 %, 50 % and 90 % quantiles (nearest rank), and the bridges per decade
+    // [0, 0.01), [0.01, 0.1), [0.1, 1), [1, 10), [10, 100), [100, inf)
+    double minBridgeToWeight = 0, p10BridgeToWeight = 0, medianBridgeToWeight = 0, p90BridgeToWeight = 0;
+    std::array<long, 6> bridgeToWeightDecades{};
 };
 
 // A pair in contact, by global ids (id1 < id2), with its history (law's layout).

@@ -603,7 +603,8 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
                 << " s) | kinetic energy [J] | contacts | wall contacts |"
                 << " max overlap ratio | coordination | bridges | wall bridges |"
                 << " film liquid [m3] | bridge liquid [m3] | liquid left [m3] |"
-                << " largest agglomerate" << nl;
+                << " largest agglomerate | agglomerates | bridge force / weight:"
+                << " median | 90 % | max" << nl;
         }
     }
 }
@@ -805,11 +806,13 @@ void Foam::wetDEM::demCloud::write()
             *stats_
                 << ' ' << label(w.bridges) << ' ' << label(w.wallBridges) << ' '
                 << w.liquid.film << ' ' << w.liquid.bridge << ' ' << w.liquid.left
-                << ' ' << label(w.largestCluster);
+                << ' ' << label(w.largestCluster) << ' ' << label(w.clusters)
+                << ' ' << w.medianBridgeToWeight << ' ' << w.p90BridgeToWeight
+                << ' ' << w.maxBridgeToWeight;
         }
         else
         {
-            *stats_ << " 0 0 0 0 0 0";
+            *stats_ << " 0 0 0 0 0 0 0 0 0 0";
         }
         *stats_ << endl;
     }
