@@ -86,6 +86,23 @@ System wetScene(int threads, long count, double w, const std::string& capillary 
 
 double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
+// The small triangulated hopper of the hopper tests (radius 15 mm, 30 deg cone, 5 mm orifice),
+// its closed gate (returned in gate) and an outlet below it.
+HopperGeometry addSmallHopper(System& sys, int wallMat, int& gate) {
+    HopperGeometry hg;
+    hg.cylinderRadius = 0.015;
+    hg.halfAngle = 30.0 * pi / 180.0;
+    hg.orificeRadius = 0.005;
+    hg.cylinderHeight = 0.03;
+    hg.segments = 24;
+    hg.maxStripHeight = 0.005;
+    const TriangleMesh mesh = makeConicalHopperMesh(hg);
+    sys.walls().addTriangleMesh(mesh.vertices, mesh.triangles, wallMat, "hopper");
+    gate = sys.walls().addDisc(Vec3(0, 0, 0), Vec3::UnitZ(), 0.0, 0.008, wallMat, "gate");
+    sys.addOutlet(Region::box(Vec3(-1, -1, -1), Vec3(1, 1, -0.02)), "below");
+    return hg;
+}
+
 }  // namespace
 
 TEST(WetContact, UnknownAdhesionAndCapillaryNamesListTheValidOnes) {
@@ -522,17 +539,8 @@ TEST(WetContact, WetSlotSwitchedOffGivesTheDryBitsInAHopper) {
         pp.restitution = 0.5;
         pp.rollingFriction = 0.05;
         sys.materials().setDefaultPair(pp);
-        HopperGeometry hg;
-        hg.cylinderRadius = 0.015;
-        hg.halfAngle = 30.0 * pi / 180.0;
-        hg.orificeRadius = 0.005;
-        hg.cylinderHeight = 0.03;
-        hg.segments = 24;
-        hg.maxStripHeight = 0.005;
-        const TriangleMesh mesh = makeConicalHopperMesh(hg);
-        sys.walls().addTriangleMesh(mesh.vertices, mesh.triangles, wallMat, "hopper");
-        const int gate = sys.walls().addDisc(Vec3(0, 0, 0), Vec3::UnitZ(), 0.0, 0.008, wallMat, "gate");
-        sys.addOutlet(Region::box(Vec3(-1, -1, -1), Vec3(1, 1, -0.02)), "below");
+        int gate = -1;
+        const HopperGeometry hg = addSmallHopper(sys, wallMat, gate);
         InsertionSpec ins;
         ins.region = Region::cylinder(Vec3(0, 0, hg.coneHeight()), Vec3::UnitZ(), hg.cylinderRadius - 0.5e-3, 0.025);
         ins.diameter = SizeDistribution::uniform(0.9 * d, 1.1 * d);
@@ -592,17 +600,8 @@ TEST(WetContact, BridgeLanesGiveTheSlotPathsBitsInAHopper) {
         pp.friction = 0.3;
         pp.restitution = 0.5;
         sys.materials().setDefaultPair(pp);
-        HopperGeometry hg;
-        hg.cylinderRadius = 0.015;
-        hg.halfAngle = 30.0 * pi / 180.0;
-        hg.orificeRadius = 0.005;
-        hg.cylinderHeight = 0.03;
-        hg.segments = 24;
-        hg.maxStripHeight = 0.005;
-        const TriangleMesh mesh = makeConicalHopperMesh(hg);
-        sys.walls().addTriangleMesh(mesh.vertices, mesh.triangles, wallMat, "hopper");
-        const int gate = sys.walls().addDisc(Vec3(0, 0, 0), Vec3::UnitZ(), 0.0, 0.008, wallMat, "gate");
-        sys.addOutlet(Region::box(Vec3(-1, -1, -1), Vec3(1, 1, -0.02)), "below");
+        int gate = -1;
+        const HopperGeometry hg = addSmallHopper(sys, wallMat, gate);
         // equal spheres on a jittered lattice in the cylinder (the same in both runs)
         std::mt19937 rng(7);
         std::uniform_real_distribution<double> jit(-0.2e-3, 0.2e-3);
