@@ -76,6 +76,9 @@ constexpr Index kPrefetchLanes = 32;  // list pairs ahead
 // its writes). A row with more than kBatch - 8 - kBeyondFlush bridged pairs beyond contact (a large
 // particle in a fine powder) flushes within the row, where the two paths may differ by round-off.
 constexpr int kBeyondFlush = 32;
+#ifndef DEM_HISTORY_PREFETCH
+#define DEM_HISTORY_PREFETCH 1  // 0: pass 1 does not prefetch the kept pairs' history lines (A/B builds)
+#endif
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
                          [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist, Index i, Index kb,
@@ -145,7 +148,7 @@ DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const Hot
         // the kept pairs' history lines: pass 3 reads them when the batch is full, up to 64 pairs
         // later (a prefetch does not stall the appends; the wet hopper's 64 B histories of 4000
         // particles do not fit in L2, and pass 3's gather waited on them)
-        if constexpr (H > 0) {
+        if constexpr (H > 0 && DEM_HISTORY_PREFETCH) {
             alignas(32) Index kq[8];
             _mm256_store_si256(reinterpret_cast<__m256i*>(kq), kv);
             for (unsigned km = keep; km; km &= km - 1)

@@ -15,7 +15,14 @@ struct TypeList {};
 using NormalModels = TypeList<NormalHertz, NormalLinear>;
 using TangentialModels = TypeList<TangentialHertzMindlin, TangentialMindlinDeresiewicz, TangentialNone>;
 using RollingModels = TypeList<RollingNone, RollingConstantTorque, RollingEPSD>;
+#ifndef LIBDEM_WITHOUT_WET_SLOT
 using AdhesionModels = TypeList<AdhesionNone, AdhesionLiquidBridge>;
+#else
+// a build without the liquid-bridge slot (compile with -DLIBDEM_WITHOUT_WET_SLOT): only for
+// measuring what the compiled-in wet slot costs a dry scene (bench/wet_slot_cost.sh); the wet
+// tests need the slot
+using AdhesionModels = TypeList<AdhesionNone>;
+#endif
 
 template <class... Ts>
 inline std::string namesOf(TypeList<Ts...>) {
