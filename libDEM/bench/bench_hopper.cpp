@@ -9,6 +9,7 @@
 //                [-settleSpeed m/s] [-rebuild relative|absolute] [-candidates on|off]
 #include "dem/system.hpp"
 #include "dem/walls/triangle_mesh.hpp"
+#include "hopper_scene.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -88,37 +89,13 @@ int main(int argc, char** argv) {
     cfg.timeStepFraction = 0.2;
     cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);  // 0.2 of Rayleigh for d = 2 mm
     System sys(cfg);
-    const int steel = sys.materials().add({"steel", E, 0.3, 7400});
-    const int wallMat = sys.materials().add({"wall", E, 0.3, 7400});
-    PairProperties pp;
-    pp.friction = 0.3;
-    pp.restitution = 0.5;
-    sys.materials().setDefaultPair(pp);
-
-    HopperGeometry hg;
-    hg.cylinderRadius = 0.040;
-    hg.halfAngle = 30.0 * pi / 180.0;
-    hg.orificeRadius = 0.008;
-    const double d = 2e-3;
-    const double solidVolume = n * pi / 6 * d * d * d;
-    // random sequential insertion reaches ~30 % solid fraction: size the column for 25 %
-    const double columnHeight = solidVolume / 0.25 / (pi * hg.cylinderRadius * hg.cylinderRadius);
-    hg.cylinderHeight = columnHeight + 0.02;
-    hg.zOrifice = 0.0;
-    const TriangleMesh mesh = makeConicalHopperMesh(hg);
+    const bench::Hopper hop = bench::addHopper(sys, n, E);
+    const TriangleMesh& mesh = hop.mesh;
     if (!stl.empty()) writeSTL(mesh, stl, true, "hopper");
-    sys.walls().addTriangleMesh(mesh.vertices, mesh.triangles, wallMat, "hopper");
-    const int gate = sys.walls().addDisc(Vec3(0, 0, 0), Vec3::UnitZ(), 0.0, 0.012, wallMat, "gate");
-    const double coneTop = hg.coneHeight();
-    sys.addOutlet(Region::box(Vec3(-1, -1, -1), Vec3(1, 1, -0.03)), "below");
-
-    InsertionSpec ins;
-    ins.region = Region::cylinder(Vec3(0, 0, coneTop), Vec3::UnitZ(), hg.cylinderRadius - 0.5e-3, columnHeight);
-    ins.diameter = SizeDistribution::constant(d);
-    ins.material = steel;
-    ins.count = n;
-    ins.maxAttempts = 2000;
-    std::printf("GEOMETRY ztop=%.5f zins0=%.5f zins1=%.5f dt=%.6e\n", coneTop + hg.cylinderHeight + 0.005, coneTop,
+    const int gate = hop.gate;
+    const double coneTop = hop.coneTop, columnHeight = hop.columnHeight, d = hop.diameter;
+    const InsertionSpec& ins = hop.insertion;
+    std::printf("GEOMETRY ztop=%.5f zins0=%.5f zins1=%.5f dt=%.6e\n", coneTop + hop.cylinderHeight + 0.005, coneTop,
                 coneTop + columnHeight, 0.2 * System::rayleighTime(0.5 * d, 7400, E, 0.3));
     if (std::getenv("BENCH_GEOMETRY_ONLY")) return 0;
     double t0 = now();

@@ -76,12 +76,16 @@ constexpr Index kPrefetchLanes = 32;  // list pairs ahead
 // its writes). A row with more than kBatch - 8 - kBeyondFlush bridged pairs beyond contact (a large
 // particle in a fine powder) flushes within the row, where the two paths may differ by round-off.
 constexpr int kBeyondFlush = 32;
-#ifndef DEM_HISTORY_PREFETCH
-#define DEM_HISTORY_PREFETCH 1  // 0: pass 1 does not prefetch the kept pairs' history lines (A/B builds)
-#endif
+// Pass 1 prefetches the kept pairs' history lines when a history fills a cache line (the wet laws'
+// 64 B: pass 3's gather waited on them, 41 -> 24 cycles per touching pair) or the history array
+// is beyond the caches. For the dry law's 24 B histories of a small bed the prefetches cost more
+// than they save: in-process A/B (two identical systems, chunks alternating), 10,000 particles,
+// 5 runs: 1-9 % slower static, 4-5 % in the discharge; 160,000: static 0-9 % faster, discharge 0-2 %.
+constexpr std::size_t kPrefetchHistoryFrom = std::size_t(4) << 20;  // bytes of the history array
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
-                         [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist, Index i, Index kb,
+                         [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist,
+                         [[maybe_unused]] bool prefetchHist, Index i, Index kb,
                          Index ke, Index kEnd, const Vec3* F, const Vec3* T, Process& process,
                          [[maybe_unused]] ProcessBeyond& processBeyond) {
     if constexpr (Wet) {
@@ -148,7 +152,7 @@ DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const Hot
         // the kept pairs' history lines: pass 3 reads them when the batch is full, up to 64 pairs
         // later (a prefetch does not stall the appends; the wet hopper's 64 B histories of 4000
         // particles do not fit in L2, and pass 3's gather waited on them)
-        if constexpr (H > 0 && DEM_HISTORY_PREFETCH) {
+        if (H > 0 && prefetchHist) {
             alignas(32) Index kq[8];
             _mm256_store_si256(reinterpret_cast<__m256i*>(kq), kv);
             for (unsigned km = keep; km; km &= km - 1)
@@ -690,6 +694,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
 
     // pass 1, over this thread's rows (static schedule: one contiguous chunk, in order)
 #if DEM_ROW_LANES
+    [[maybe_unused]] const bool prefetchHist =
+        H * sizeof(double) >= 64 || s.hist.size() * sizeof(double) >= kPrefetchHistoryFrom;
     if (s.cand.on && s.cand.start.size() == p.size() + 1) {  // the contact candidates' rows
         const Index* cs = s.cand.start.data();
         const Index* cj = s.cand.j.data();
@@ -698,7 +704,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
 #pragma omp for schedule(static) nowait
         for (Index i = 0; i < N; ++i)
             if (cs[i] != cs[i + 1])
-                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, i, cs[i], cs[i + 1], cEnd, F, T,
+                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, i, cs[i], cs[i + 1], cEnd, F, T,
                                               processT, processB);
     } else
 #endif
@@ -710,7 +716,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         const Vec3 xi = hi.x;
         const double Ri = hi.r;
 #if DEM_ROW_LANES
-        rowLanes<A::enabled, H, false>(batchT, batchB, HP, nbr, nullptr, act, hist, i, kb, ke, kEnd, F, T, processT,
+        rowLanes<A::enabled, H, false>(batchT, batchB, HP, nbr, nullptr, act, hist, prefetchHist, i, kb, ke, kEnd, F, T, processT,
                                        processB);
         continue;
 #endif

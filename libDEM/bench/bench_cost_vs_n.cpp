@@ -1,0 +1,142 @@
+// Cost per particle-step against N in one process (issue 3's flatness target: within 20 % from
+// 10,000 to 160,000 particles). The settled beds of bench/cost_vs_n.sh (DIR/settled_E2.7e6_N.chk)
+// are loaded side by side and stepped in interleaved chunks of about the same work (-chunk
+// particle-steps each), the scene furthest behind going next, so that every size sees the same
+// phases of a shared machine whose speed swings by tens of percent within a minute - separate
+// runs one after the other do not (cost_vs_n.sh's per-round ratios spread over 0.9-1.7). Each
+// scene runs the static bed (-static steps on the closed gate), then the gate opens and it
+// discharges for -discharge seconds; CPU time is counted per scene.
+//
+//   bench_cost_vs_n DIR N1 N2 ... [-static 1500] [-discharge 0.2] [-chunk 2e6]
+//   e.g. build/libDEM/bench_cost_vs_n /tmp/dem_beds 10000 160000
+//
+// One thread. The scenes' caches are cold at the start of each chunk (the other scenes ran in
+// between): with chunks of 2e6 particle-steps (200 steps of 10,000 particles) that is one step in
+// a couple of hundred.
+#include "dem/system.hpp"
+#include "hopper_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <memory>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+using namespace dem;
+
+namespace {
+double cpuNow() {
+    timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+struct Scene {
+    long n = 0;
+    std::unique_ptr<System> sys;
+    int gate = -1;
+    long done = 0;            // steps of the current phase
+    double cpu[2] = {0, 0};   // static, discharge
+    double work[2] = {0, 0};  // particle-steps
+};
+
+std::unique_ptr<System> makeSystem() {
+    const double E = 2.7e6;  // the beds' (cost_vs_n.sh)
+    SystemConfig cfg;
+    cfg.threads = 1;
+    cfg.skin = 0.4e-3;
+    cfg.timeStepFraction = 0.2;
+    cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);
+    cfg.log = [](const std::string&) {};
+    return std::make_unique<System>(cfg);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: bench_cost_vs_n DIR N1 N2 ... [-static 1500] [-discharge 0.2] [-chunk 2e6]\n");
+        return 2;
+    }
+    const std::string dir = argv[1];
+    long staticSteps = 1500;
+    double discharge = 0.2, chunk = 2e6;
+    std::vector<long> sizes;
+    for (int a = 2; a < argc; ++a) {
+        const std::string k = argv[a];
+        if (k[0] == '-') {
+            if (a + 1 >= argc) {
+                std::fprintf(stderr, "bench_cost_vs_n: %s needs a value\n", k.c_str());
+                return 2;
+            }
+            const char* v = argv[++a];
+            if (k == "-static") staticSteps = std::atol(v);
+            else if (k == "-discharge") discharge = std::atof(v);
+            else if (k == "-chunk") chunk = std::atof(v);
+            else {
+                std::fprintf(stderr, "bench_cost_vs_n: unknown option %s; valid: -static -discharge -chunk\n", k.c_str());
+                return 2;
+            }
+        } else {
+            const long n = std::atol(k.c_str());
+            if (n <= 0) {
+                std::fprintf(stderr, "bench_cost_vs_n: a size must be a positive integer, got '%s'\n", k.c_str());
+                return 2;
+            }
+            sizes.push_back(n);
+        }
+    }
+    if (sizes.size() < 2 || staticSteps < 1 || !(discharge >= 0.0) || !(chunk >= 1.0)) {
+        std::fprintf(stderr, "bench_cost_vs_n: give two sizes or more, -static >= 1, -discharge >= 0, -chunk >= 1\n");
+        return 2;
+    }
+    std::vector<Scene> scenes(sizes.size());
+    for (std::size_t s = 0; s < sizes.size(); ++s) {
+        Scene& sc = scenes[s];
+        sc.n = sizes[s];
+        const std::string path = dir + "/settled_E2.7e6_" + std::to_string(sc.n) + ".chk";
+        struct stat st;
+        if (stat(path.c_str(), &st) != 0) {
+            std::fprintf(stderr, "bench_cost_vs_n: no settled bed %s; make it with libDEM/bench/cost_vs_n.sh (it settles each size once)\n",
+                         path.c_str());
+            return 1;
+        }
+        sc.sys = makeSystem();
+        sc.gate = bench::addHopper(*sc.sys, sc.n, 2.7e6).gate;
+        sc.sys->setup();
+        sc.sys->readCheckpoint(path);
+        std::printf("loaded %s: %zu particles\n", path.c_str(), sc.sys->size());
+    }
+    const long dischargeSteps = static_cast<long>(discharge / scenes[0].sys->dt());
+    for (int phase = 0; phase < 2; ++phase) {
+        const long steps = phase == 0 ? staticSteps : dischargeSteps;
+        for (Scene& sc : scenes) {
+            sc.done = 0;
+            if (phase == 1) sc.sys->setWallActive(sc.gate, false);
+        }
+        for (;;) {
+            Scene* next = nullptr;  // the scene furthest behind
+            for (Scene& sc : scenes)
+                if (sc.done < steps && (!next || sc.done < next->done)) next = &sc;
+            if (!next) break;
+            const long k = std::min(steps - next->done,
+                                    std::max(1L, std::lround(chunk / double(std::max<std::size_t>(next->sys->size(), 1)))));
+            next->work[phase] += double(next->sys->size()) * double(k);
+            const double c0 = cpuNow();
+            next->sys->step(k);
+            next->cpu[phase] += cpuNow() - c0;
+            next->done += k;
+        }
+    }
+    for (const Scene& sc : scenes)
+        std::printf("N %7ld static %6.1f ns discharge %6.1f ns per CPU particle-step (%zu particles left)\n", sc.n,
+                    1e9 * sc.cpu[0] / sc.work[0], 1e9 * sc.cpu[1] / std::max(sc.work[1], 1.0), sc.sys->size());
+    const Scene &lo = scenes.front(), &hi = scenes.back();
+    std::printf("RESULT cost_vs_n_interleaved %ld -> %ld: static x %.3f, discharge x %.3f (target <= 1.20)\n", lo.n, hi.n,
+                (hi.cpu[0] / hi.work[0]) / (lo.cpu[0] / lo.work[0]),
+                (hi.cpu[1] / hi.work[1]) / (lo.cpu[1] / std::max(lo.work[1], 1.0)));
+    return 0;
+}
