@@ -80,7 +80,9 @@ constexpr int kBeyondFlush = 32;
 // 64 B: pass 3's gather waited on them, 41 -> 24 cycles per touching pair) or the history array
 // is beyond the caches. For the dry law's 24 B histories of a small bed the prefetches cost more
 // than they save: in-process A/B (two identical systems, chunks alternating), 10,000 particles,
-// 5 runs: 1-9 % slower static, 4-5 % in the discharge; 160,000: static 0-9 % faster, discharge 0-2 %.
+// 5 runs: 1-9 % slower static, 4-5 % in the discharge; 80,000 and 160,000, 2 runs each: static
+// -6 to +9 %, discharge -2 to +3.5 %. The law's own history decides, not the stride: the dry pass of a
+// wet law without liquid (24 B used of each 64 B) ran 1.08-1.09 x dry with it, 1.02 without.
 constexpr std::size_t kPrefetchHistoryFrom = std::size_t(4) << 20;  // bytes of the history array
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
@@ -695,7 +697,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     // pass 1, over this thread's rows (static schedule: one contiguous chunk, in order)
 #if DEM_ROW_LANES
     [[maybe_unused]] const bool prefetchHist =
-        H * sizeof(double) >= 64 || s.hist.size() * sizeof(double) >= kPrefetchHistoryFrom;
+        Law::historySize * sizeof(double) >= 64 || s.hist.size() * sizeof(double) >= kPrefetchHistoryFrom;
     if (s.cand.on && s.cand.start.size() == p.size() + 1) {  // the contact candidates' rows
         const Index* cs = s.cand.start.data();
         const Index* cj = s.cand.j.data();
