@@ -76,13 +76,13 @@ constexpr Index kPrefetchLanes = 32;  // list pairs ahead
 // its writes). A row with more than kBatch - 8 - kBeyondFlush bridged pairs beyond contact (a large
 // particle in a fine powder) flushes within the row, where the two paths may differ by round-off.
 constexpr int kBeyondFlush = 32;
-// Pass 1 prefetches the kept pairs' history lines when a history fills a cache line (the wet laws'
-// 64 B: pass 3's gather waited on them, 41 -> 24 cycles per touching pair) or the history array
-// is beyond the caches. For the dry law's 24 B histories of a small bed the prefetches cost more
-// than they save: in-process A/B (two identical systems, chunks alternating), 10,000 particles,
-// 5 runs: 1-9 % slower static, 4-5 % in the discharge; 80,000 and 160,000, 2 runs each: static
-// -6 to +9 %, discharge -2 to +3.5 %. The law's own history decides, not the stride: the dry pass of a
-// wet law without liquid (24 B used of each 64 B) ran 1.08-1.09 x dry with it, 1.02 without.
+// Pass 1 prefetches the kept pairs' history lines only when the history array is beyond the
+// caches. In-process A/B (identical systems or cases, chunks alternating; same bits): dry,
+// 10,000 particles (1.6 MB of histories), 5 runs: with the prefetch 1-9 % slower static, 4-5 % in
+// the discharge; the wet hopper (4000 particles, 64 B histories, 1.8 MB), Willett, 2 runs x 2 water
+// contents: 2-7 % slower (it had looked like a gain in alternating runs against the binary before
+// it, whose alignment change came in the same commit); dry 80,000 and 160,000 (12 and 26 MB),
+// 2 runs each: static -6 to +9 %, discharge -2 to +3.5 % - no loss, kept there.
 constexpr std::size_t kPrefetchHistoryFrom = std::size_t(4) << 20;  // bytes of the history array
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
@@ -151,9 +151,8 @@ DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const Hot
         }
         const __mmask8 keepT = Wet ? static_cast<__mmask8>(touch | am) : touch;
         const __mmask8 keep = _mm512_mask_cmp_pd_mask(keepT, ms, zero, _CMP_NEQ_UQ);
-        // the kept pairs' history lines: pass 3 reads them when the batch is full, up to 64 pairs
-        // later (a prefetch does not stall the appends; the wet hopper's 64 B histories of 4000
-        // particles do not fit in L2, and pass 3's gather waited on them)
+        // the kept pairs' history lines of a large bed: pass 3 reads them when the batch is full,
+        // up to 64 pairs later (a prefetch does not stall the appends; kPrefetchHistoryFrom)
         if (H > 0 && prefetchHist) {
             alignas(32) Index kq[8];
             _mm256_store_si256(reinterpret_cast<__m256i*>(kq), kv);
@@ -696,8 +695,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
 
     // pass 1, over this thread's rows (static schedule: one contiguous chunk, in order)
 #if DEM_ROW_LANES
-    [[maybe_unused]] const bool prefetchHist =
-        Law::historySize * sizeof(double) >= 64 || s.hist.size() * sizeof(double) >= kPrefetchHistoryFrom;
+    [[maybe_unused]] const bool prefetchHist = s.hist.size() * sizeof(double) >= kPrefetchHistoryFrom;
     if (s.cand.on && s.cand.start.size() == p.size() + 1) {  // the contact candidates' rows
         const Index* cs = s.cand.start.data();
         const Index* cj = s.cand.j.data();
