@@ -21,6 +21,7 @@
 // 0.4, doc/liquid_bridges.md section 6); this benchmark raises the limit to 0.5 explicitly.
 #include "dem/system.hpp"
 #include "dem/walls/triangle_mesh.hpp"
+#include "hopper_scene.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -74,7 +75,7 @@ struct Case {
 bool relativeRebuild = true;  // -rebuild absolute: SystemConfig::relativeRebuild off
 
 void build(Case& c, long n, int threads, double settle) {
-    const double E = 2.7e6, d = 2e-3;
+    const double E = 2.7e6;
     SystemConfig cfg;
     cfg.threads = threads;
     cfg.skin = 0.4e-3;
@@ -91,31 +92,9 @@ void build(Case& c, long n, int threads, double settle) {
     }
     c.sys = std::make_unique<System>(cfg);
     System& sys = *c.sys;
-    const int steel = sys.materials().add({"steel", E, 0.3, 7400});
-    const int wallMat = sys.materials().add({"wall", E, 0.3, 7400});
-    PairProperties pp;
-    pp.friction = 0.3;
-    pp.restitution = 0.5;
-    sys.materials().setDefaultPair(pp);
-    HopperGeometry hg;
-    hg.cylinderRadius = 0.040;
-    hg.halfAngle = 30.0 * pi / 180.0;
-    hg.orificeRadius = 0.008;
-    const double solidVolume = n * pi / 6 * d * d * d;
-    const double columnHeight = solidVolume / 0.25 / (pi * hg.cylinderRadius * hg.cylinderRadius);
-    hg.cylinderHeight = columnHeight + 0.02;
-    hg.zOrifice = 0.0;
-    const TriangleMesh mesh = makeConicalHopperMesh(hg);
-    sys.walls().addTriangleMesh(mesh.vertices, mesh.triangles, wallMat, "hopper");
-    c.gate = sys.walls().addDisc(Vec3(0, 0, 0), Vec3::UnitZ(), 0.0, 0.012, wallMat, "gate");
-    sys.addOutlet(Region::box(Vec3(-1, -1, -1), Vec3(1, 1, -0.03)), "below");
-    InsertionSpec ins;
-    ins.region = Region::cylinder(Vec3(0, 0, hg.coneHeight()), Vec3::UnitZ(), hg.cylinderRadius - 0.5e-3, columnHeight);
-    ins.diameter = SizeDistribution::constant(d);
-    ins.material = steel;
-    ins.count = n;
-    ins.maxAttempts = 2000;
-    sys.addInserter(ins);
+    const bench::Hopper hop = bench::addHopper(sys, n, E);  // the dry benchmark's hopper
+    c.gate = hop.gate;
+    sys.addInserter(hop.insertion);
     sys.setup();
     c.total0 = sys.liquidBalance().total();
     sys.step(static_cast<long>(settle / sys.dt()));
