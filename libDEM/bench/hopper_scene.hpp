@@ -1,8 +1,8 @@
 // The benchmark hopper of issue 3, shared by bench_hopper, bench_cost_vs_n and bench_wet_hopper:
-// 2 mm spheres (rho 7400, E given, nu 0.3) in a conical hopper (cylinder radius 40 mm, cone half-angle 30 deg,
-// orifice 16 mm, triangulated walls) on a gate disc, e 0.5 and mu 0.3 for every pair, an outlet
-// 30 mm below the orifice. The cylinder is sized for n spheres at 25 % solid fraction (random
-// sequential insertion reaches ~30 %).
+// 2 mm spheres (rho 7400, E given, nu 0.3) in a conical hopper (cylinder radius 40 mm, cone
+// half-angle 30 deg, orifice 16 mm, triangulated walls) on a gate disc, e 0.5 and mu 0.3 for every
+// pair, an outlet 30 mm below the orifice. The cylinder is sized for n spheres at 25 % solid
+// fraction (random sequential insertion reaches ~30 %).
 #pragma once
 
 #include "dem/system.hpp"
