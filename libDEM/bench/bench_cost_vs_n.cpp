@@ -42,6 +42,7 @@ struct Scene {
     long done = 0;            // steps of the current phase
     double cpu[2] = {0, 0};   // static, discharge
     double work[2] = {0, 0};  // particle-steps
+    double contactWork[2] = {0, 0};  // contact-steps (particle and wall contacts after each chunk, x its steps)
 };
 
 std::unique_ptr<System> makeSystem() {
@@ -129,14 +130,26 @@ int main(int argc, char** argv) {
             next->sys->step(k);
             next->cpu[phase] += cpuNow() - c0;
             next->done += k;
+            const Diagnostics d = next->sys->diagnostics();  // (not timed)
+            next->contactWork[phase] += double(d.contacts + d.wallContacts) * double(k);
         }
     }
+    // A taller bed is a different bed: its particles have more contacts each (10k: 2.6 + 0.17 wall,
+    // 160k: 3.05 + 0.07 after settling), so the cost per contact-step is printed beside the cost
+    // per particle-step (the target's measure)
     for (const Scene& sc : scenes)
-        std::printf("N %7ld static %6.1f ns discharge %6.1f ns per CPU particle-step (%zu particles left)\n", sc.n,
-                    1e9 * sc.cpu[0] / sc.work[0], 1e9 * sc.cpu[1] / std::max(sc.work[1], 1.0), sc.sys->size());
+        std::printf("N %7ld static %6.1f ns discharge %6.1f ns per CPU particle-step; contacts per particle %.2f / %.2f, "
+                    "%5.1f / %5.1f ns per contact-step (%zu particles left)\n",
+                    sc.n, 1e9 * sc.cpu[0] / sc.work[0], 1e9 * sc.cpu[1] / std::max(sc.work[1], 1.0),
+                    sc.contactWork[0] / sc.work[0], sc.contactWork[1] / std::max(sc.work[1], 1.0),
+                    1e9 * sc.cpu[0] / std::max(sc.contactWork[0], 1.0), 1e9 * sc.cpu[1] / std::max(sc.contactWork[1], 1.0),
+                    sc.sys->size());
     const Scene &lo = scenes.front(), &hi = scenes.back();
-    std::printf("RESULT cost_vs_n_interleaved %ld -> %ld: static x %.3f, discharge x %.3f (target <= 1.20)\n", lo.n, hi.n,
-                (hi.cpu[0] / hi.work[0]) / (lo.cpu[0] / lo.work[0]),
-                (hi.cpu[1] / hi.work[1]) / (lo.cpu[1] / std::max(lo.work[1], 1.0)));
+    auto perStep = [](const Scene& sc, int ph) { return sc.cpu[ph] / std::max(sc.work[ph], 1.0); };
+    auto perContact = [](const Scene& sc, int ph) { return sc.cpu[ph] / std::max(sc.contactWork[ph], 1.0); };
+    std::printf("RESULT cost_vs_n_interleaved %ld -> %ld: static x %.3f, discharge x %.3f (target <= 1.20); per contact-step: "
+                "static x %.3f, discharge x %.3f\n",
+                lo.n, hi.n, perStep(hi, 0) / perStep(lo, 0), perStep(hi, 1) / perStep(lo, 1), perContact(hi, 0) / perContact(lo, 0),
+                perContact(hi, 1) / perContact(lo, 1));
     return 0;
 }
