@@ -101,7 +101,9 @@ int main(int argc, char** argv) {
         const std::string path = dir + "/settled_E2.7e6_" + std::to_string(sc.n) + ".chk";
         struct stat st;
         if (stat(path.c_str(), &st) != 0) {
-            std::fprintf(stderr, "bench_cost_vs_n: no settled bed %s; make it with libDEM/bench/cost_vs_n.sh (it settles each size once)\n",
+            std::fprintf(stderr,
+                         "bench_cost_vs_n: no settled bed %s; make it with libDEM/bench/cost_vs_n.sh "
+                         "(it settles each size once)\n",
                          path.c_str());
             return 1;
         }
@@ -147,9 +149,11 @@ int main(int argc, char** argv) {
     const Scene &lo = scenes.front(), &hi = scenes.back();
     auto perStep = [](const Scene& sc, int ph) { return sc.cpu[ph] / std::max(sc.work[ph], 1.0); };
     auto perContact = [](const Scene& sc, int ph) { return sc.cpu[ph] / std::max(sc.contactWork[ph], 1.0); };
-    std::printf("RESULT cost_vs_n_interleaved %ld -> %ld: static x %.3f, discharge x %.3f (target <= 1.20); per contact-step: "
-                "static x %.3f, discharge x %.3f\n",
-                lo.n, hi.n, perStep(hi, 0) / perStep(lo, 0), perStep(hi, 1) / perStep(lo, 1), perContact(hi, 0) / perContact(lo, 0),
-                perContact(hi, 1) / perContact(lo, 1));
+    // -discharge 0: the static bed alone (its ratios printed as 0)
+    auto ratio = [&](double a, double b) { return dischargeSteps > 0 || b > 0.0 ? a / b : 0.0; };
+    std::printf("RESULT cost_vs_n_interleaved %ld -> %ld: static x %.3f, discharge x %.3f (target <= 1.20); "
+                "per contact-step: static x %.3f, discharge x %.3f\n",
+                lo.n, hi.n, perStep(hi, 0) / perStep(lo, 0), ratio(perStep(hi, 1), perStep(lo, 1)),
+                perContact(hi, 0) / perContact(lo, 0), ratio(perContact(hi, 1), perContact(lo, 1)));
     return 0;
 }

@@ -86,9 +86,8 @@ constexpr int kBeyondFlush = 32;
 constexpr std::size_t kPrefetchHistoryFrom = std::size_t(4) << 20;  // bytes of the history array
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
-                         [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist,
-                         [[maybe_unused]] bool prefetchHist, Index i, Index kb,
-                         Index ke, Index kEnd, const Vec3* F, const Vec3* T, Process& process,
+                         [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist, bool prefetchHist,
+                         Index i, Index kb, Index ke, Index kEnd, const Vec3* F, const Vec3* T, Process& process,
                          [[maybe_unused]] ProcessBeyond& processBeyond) {
     if constexpr (Wet) {
         if (bb.n >= kBeyondFlush) {
@@ -704,8 +703,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
 #pragma omp for schedule(static) nowait
         for (Index i = 0; i < N; ++i)
             if (cs[i] != cs[i + 1])
-                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, i, cs[i], cs[i + 1], cEnd, F, T,
-                                              processT, processB);
+                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, i, cs[i], cs[i + 1],
+                                              cEnd, F, T, processT, processB);
     } else
 #endif
 #pragma omp for schedule(static) nowait
@@ -716,8 +715,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         const Vec3 xi = hi.x;
         const double Ri = hi.r;
 #if DEM_ROW_LANES
-        rowLanes<A::enabled, H, false>(batchT, batchB, HP, nbr, nullptr, act, hist, prefetchHist, i, kb, ke, kEnd, F, T, processT,
-                                       processB);
+        rowLanes<A::enabled, H, false>(batchT, batchB, HP, nbr, nullptr, act, hist, prefetchHist, i, kb, ke, kEnd, F, T,
+                                       processT, processB);
         continue;
 #endif
         for (Index k = kb; k < ke; ++k) {
