@@ -51,7 +51,7 @@ std::unique_ptr<System> makeSystem() {
     cfg.threads = 1;
     cfg.skin = 0.4e-3;
     cfg.timeStepFraction = 0.2;
-    cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);
+    cfg.dt = bench::hopperTimeStep(E);
     cfg.log = [](const std::string&) {};
     return std::make_unique<System>(cfg);
 }

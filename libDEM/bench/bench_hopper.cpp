@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     cfg.relativeRebuild = relative;
     cfg.contactCandidates = candidates;
     cfg.timeStepFraction = 0.2;
-    cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);  // 0.2 of Rayleigh for d = 2 mm
+    cfg.dt = bench::hopperTimeStep(E);
     System sys(cfg);
     const bench::Hopper hop = bench::addHopper(sys, n, E);
     const TriangleMesh& mesh = hop.mesh;
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
     const double coneTop = hop.coneTop, columnHeight = hop.columnHeight, d = hop.diameter;
     const InsertionSpec& ins = hop.insertion;
     std::printf("GEOMETRY ztop=%.5f zins0=%.5f zins1=%.5f dt=%.6e\n", coneTop + hop.cylinderHeight + 0.005, coneTop,
-                coneTop + columnHeight, 0.2 * System::rayleighTime(0.5 * d, 7400, E, 0.3));
+                coneTop + columnHeight, bench::hopperTimeStep(E));
     if (std::getenv("BENCH_GEOMETRY_ONLY")) return 0;
     double t0 = now();
     if (load.empty()) sys.addInserter(ins);

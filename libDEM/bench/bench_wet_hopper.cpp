@@ -80,7 +80,7 @@ void build(Case& c, long n, int threads, double settle) {
     cfg.threads = threads;
     cfg.skin = 0.4e-3;
     cfg.relativeRebuild = relativeRebuild;
-    cfg.dt = 0.2 * System::rayleighTime(1e-3, 7400, E, 0.3);
+    cfg.dt = bench::hopperTimeStep(E);
     cfg.log = [](const std::string&) {};
     if (c.model != "dry") {
         cfg.model.adhesion = "liquidBridge";

@@ -15,15 +15,10 @@ SIZES=${*:-10000 160000}
 [ -x "$BENCH" ] || { echo "cost_vs_n.sh: $BENCH is not an executable bench_hopper" >&2; exit 2; }
 [[ "$ROUNDS" =~ ^[1-9][0-9]*$ ]] || { echo "cost_vs_n.sh: ROUNDS must be a positive integer, got '$ROUNDS'" >&2; exit 2; }
 mkdir -p "$DIR"
+. "$(dirname "$0")/settled_bed.sh"
 for n in $SIZES; do
   [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "cost_vs_n.sh: a size must be a positive integer, got '$n'" >&2; exit 2; }
-  chk="$DIR/settled_E2.7e6_$n.chk"
-  if [ ! -s "$chk" ]; then
-    echo "settling $n particles (E 2.7e6, to an rms speed of 2e-3 m/s) into $chk"
-    "$BENCH" -n "$n" -E 2.7e6 -settle 0.3 -settleSpeed 2e-3 -static 10 -discharge 0 -save "$chk.tmp" > "$chk.log" 2>&1 ||
-      { echo "cost_vs_n.sh: settling $n particles failed; see $chk.log" >&2; exit 1; }
-    mv "$chk.tmp" "$chk"
-  fi
+  settledBed "$BENCH" "$n" "$DIR" cost_vs_n.sh > /dev/null || exit 1
 done
 out=$(mktemp)
 for r in $(seq "$ROUNDS"); do
@@ -32,8 +27,8 @@ for r in $(seq "$ROUNDS"); do
     "$BENCH" -n "$n" -load "$DIR/settled_E2.7e6_$n.chk" -static 1500 -discharge 0.2 > "$run" 2>&1 ||
       { echo "cost_vs_n.sh: the run of $n particles failed; see $run" >&2; exit 1; }
     line=$(grep '^RESULT' "$run") || { echo "cost_vs_n.sh: no RESULT line from $BENCH; see $run" >&2; exit 1; }
-    st=$(sed -E 's/.*static_cpu=([0-9.e+-]+).*/\1/' <<< "$line")
-    di=$(sed -E 's/.*discharge_cpu=([0-9.e+-]+).*/\1/' <<< "$line")
+    st=$(resultRate "$line" static_cpu)
+    di=$(resultRate "$line" discharge_cpu)
     awk -v r="$r" -v n="$n" -v s="$st" -v d="$di" \
       'BEGIN { printf "round %d N %7d static %6.1f ns discharge %6.1f ns per CPU particle-step\n", r, n, 1e9 / s, 1e9 / d }'
     echo "$n $st $di" >> "$out"

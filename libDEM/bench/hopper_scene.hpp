@@ -18,6 +18,9 @@ struct Hopper {
     double diameter = 2e-3;
 };
 
+// the benchmarks' time step: 0.2 of the Rayleigh time of the 2 mm spheres
+inline double hopperTimeStep(double E) { return 0.2 * dem::System::rayleighTime(1e-3, 7400, E, 0.3); }
+
 // materials, walls and outlet of the hopper into sys (before sys.setup())
 inline Hopper addHopper(dem::System& sys, long n, double E) {
     using namespace dem;

@@ -30,7 +30,8 @@ for v in with without; do
 done
 # 1. the machine code: every function the dry Hertz-Mindlin hopper runs (its force kernel, pair
 # loop and lanes, the step, the list build and its validity test, the mesh wall queries),
-# disassembled from both builds and compared instruction by instruction (addresses masked).
+# disassembled from both builds and compared instruction by instruction (addresses and alignment
+# padding masked).
 # Deterministic, unlike the timing below.
 if command -v objdump > /dev/null; then
   for v in with without; do objdump -d --no-show-raw-insn -C "$BUILD/$v/bench_hopper" > "$BUILD/$v.dis"; done
@@ -49,6 +50,8 @@ def functions(path):
             ins = re.sub(r'-?0x[0-9a-f]+\(%rip\)', 'RIP', ins)
             ins = re.sub(r'\b[0-9a-f]{4,}\b', 'ADDR', ins)
             ins = re.sub(r'<[^>]*\+0x[0-9a-f]+>', '<L>', ins)
+            if re.match(r'^((data16|cs)\s+)*nop|^xchg\s+%ax,%ax$', ins):
+                continue  # alignment padding (it follows the addresses)
             body.append(ins)
     if name: out[name] = body
     return out
@@ -66,13 +69,8 @@ print("RESULT wet_slot_code: the dry hopper's functions: %d of %d identical inst
 PY
 fi
 # 2. the timing
-chk="$DIR/settled_E2.7e6_$N.chk"
-if [ ! -s "$chk" ]; then
-  echo "settling $N particles (E 2.7e6, to an rms speed of 2e-3 m/s) into $chk"
-  "$BUILD/with/bench_hopper" -n "$N" -E 2.7e6 -settle 0.3 -settleSpeed 2e-3 -static 10 -discharge 0 -save "$chk.tmp" > "$chk.log" 2>&1 ||
-    { echo "wet_slot_cost.sh: settling failed; see $chk.log" >&2; exit 1; }
-  mv "$chk.tmp" "$chk"
-fi
+. "$SRC/bench/settled_bed.sh"
+chk=$(settledBed "$BUILD/with/bench_hopper" "$N" "$DIR" wet_slot_cost.sh) || exit 1
 out=$(mktemp)
 same=yes
 # The two builds run at the same time, one on each core (taskset), swapping cores every round: the
@@ -104,8 +102,8 @@ for r in $(seq "$ROUNDS"); do
   fi
   for v in $order; do
     line=$(grep '^RESULT' "$BUILD/run_$v.log") || { echo "wet_slot_cost.sh: no RESULT line; see $BUILD/run_$v.log" >&2; exit 1; }
-    st=$(sed -E 's/.*static_cpu=([0-9.e+-]+).*/\1/' <<< "$line")
-    di=$(sed -E 's/.*discharge_cpu=([0-9.e+-]+).*/\1/' <<< "$line")
+    st=$(resultRate "$line" static_cpu)
+    di=$(resultRate "$line" discharge_cpu)
     printf "round %d %-7s the wet slot: static %.4g discharge %.4g particle-steps per CPU s\n" "$r" "$v" "$st" "$di"
     echo "$v $st $di" >> "$out"
   done
