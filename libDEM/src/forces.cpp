@@ -76,14 +76,16 @@ constexpr Index kPrefetchLanes = 32;  // list pairs ahead
 // its writes). A row with more than kBatch - 8 - kBeyondFlush bridged pairs beyond contact (a large
 // particle in a fine powder) flushes within the row, where the two paths may differ by round-off.
 constexpr int kBeyondFlush = 32;
-// Pass 1 prefetches the kept pairs' history lines only when the history array is beyond the
-// caches. In-process A/B (identical systems or cases, chunks alternating; same bits): dry,
-// 10,000 particles (1.6 MB of histories), 5 runs: with the prefetch 1-9 % slower static, 4-5 % in
-// the discharge; the wet hopper (4000 particles, 64 B histories, 1.8 MB), Willett, 2 runs x 2 water
-// contents: 2-7 % slower (it had looked like a gain in alternating runs against the binary before
-// it, whose alignment change came in the same commit); dry 80,000 and 160,000 (12 and 26 MB),
-// 2 runs each: static -6 to +9 %, discharge -2 to +3.5 % - no loss, kept there.
-constexpr std::size_t kPrefetchHistoryFrom = std::size_t(4) << 20;  // bytes of the history array
+// Pass 1 prefetches the history lines of each group of eight list pairs (the whole list's rows:
+// the lines of list positions k .. k+7, kept or not; the candidates' rows: each lane's line) when
+// the history array is beyond L2. No mask, no loop over the kept lanes: that loop (a prefetch per
+// kept pair, found by count-trailing-zeros) cost more than it saved while the histories were
+// cached - 1-9 % on the dry 10,000 bed - and took 7 % of the wet 20,000 bed's pair loop itself.
+// In-process A/B of the two (same bits), chunks alternating, median of 12-16 chunks: wet hopper
+// 20,000 Willett w 30 % +7 % / +5 % (static / discharge, 2 runs), 4000 +3 % / +4 % (from 0 bytes
+// against none); dry 160,000 +4.5 % / +3.4 %, 80,000 +1 % / +1 %, 20,000 +5 % / +3 % (against
+// none), 10,000 +1 % / +1 %; dry 4000 (0.5 MB of histories) -1 % / 0: hence the threshold.
+constexpr std::size_t kPrefetchHistoryFrom = std::size_t(1) << 20;  // bytes of the history array
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
                          [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist, bool prefetchHist,
@@ -150,13 +152,21 @@ DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const Hot
         }
         const __mmask8 keepT = Wet ? static_cast<__mmask8>(touch | am) : touch;
         const __mmask8 keep = _mm512_mask_cmp_pd_mask(keepT, ms, zero, _CMP_NEQ_UQ);
-        // the kept pairs' history lines of a large bed: pass 3 reads them when the batch is full,
-        // up to 64 pairs later (a prefetch does not stall the appends; kPrefetchHistoryFrom)
-        if (H > 0 && prefetchHist) {
-            alignas(32) Index kq[8];
-            _mm256_store_si256(reinterpret_cast<__m256i*>(kq), kv);
-            for (unsigned km = keep; km; km &= km - 1)
-                __builtin_prefetch(hist + static_cast<std::ptrdiff_t>(kq[__builtin_ctz(km)]) * H);
+        // the history lines of the group: pass 3 reads the kept pairs' when the batch is full, up
+        // to 64 pairs later (a prefetch does not stall the appends; kPrefetchHistoryFrom). A prefetch
+        // never faults: the lanes past the row (the next row's pairs, or position 0) are harmless
+        if constexpr (H > 0) {
+            if (prefetchHist) {
+                if constexpr (Cand) {
+                    alignas(32) Index kq[8];
+                    _mm256_store_si256(reinterpret_cast<__m256i*>(kq), kv);
+                    for (int q = 0; q < 8; ++q) __builtin_prefetch(hist + static_cast<std::ptrdiff_t>(kq[q]) * H);
+                } else {
+                    const double* hk = hist + static_cast<std::ptrdiff_t>(k) * H;
+                    for (int o = 0; o < 8 * H; o += 8) __builtin_prefetch(hk + o);  // a line per 8 doubles
+                    if constexpr (H % 8 != 0) __builtin_prefetch(hk + 8 * H - 1);  // an unaligned range's last line
+                }
+            }
         }
         const __m512d rr = _mm512_mul_pd(ri, rj);
         auto append = [&](PairBatch& t, __mmask8 km) {
