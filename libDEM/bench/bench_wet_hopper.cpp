@@ -189,8 +189,10 @@ int main(int argc, char** argv) {
         for (Case& c : cases) timedChunk(*c.sys, chunk, c.dischargeRates, c.dischargeCpuRates);
     for (Case& c : cases) c.buildsDischarge = c.sys->neighbourBuilds() - c.buildsDischarge;
     double dry[4] = {0, 0, 0, 0};
+    const Case* dryCase = nullptr;
     for (const Case& c : cases)
         if (c.model == "dry") {
+            dryCase = &c;
             dry[0] = median(c.staticRates);
             dry[1] = median(c.dischargeRates);
             dry[2] = median(c.staticCpuRates);
@@ -203,12 +205,24 @@ int main(int argc, char** argv) {
         const double r[4] = {median(c.staticRates), median(c.dischargeRates), median(c.staticCpuRates),
                              median(c.dischargeCpuRates)};
         auto ratio = [&](int k) { return dry[k] > 0 ? dry[k] / r[k] : 0.0; };
+        // the ratio within each round (the dry chunk and this case's, seconds apart: the host's
+        // swings, which last longer, mostly cancel), median over the rounds; CPU rates
+        auto roundRatio = [&](const std::vector<double> Case::*rates) {
+            if (!dryCase) return 0.0;
+            const std::vector<double>& a = dryCase->*rates;
+            const std::vector<double>& b = c.*rates;
+            std::vector<double> q;
+            for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) q.push_back(a[k] / b[k]);
+            return q.empty() ? 0.0 : median(q);
+        };
         const double err = c.total0 > 0 ? std::abs(c.sys->liquidBalance().total() - c.total0) / c.total0 : 0.0;
         std::printf("RESULT wet_hopper N=%ld threads=%d model=%s w=%.2f static=%.4e (dry/this %.2f) discharge=%.4e "
                     "(dry/this %.2f) cpu: static=%.4e (dry/this %.2f) discharge=%.4e (dry/this %.2f) bridges=%ld "
-                    "wall_bridges=%ld liquid_balance_err=%.1e builds: static=%ld discharge=%ld\n",
+                    "wall_bridges=%ld liquid_balance_err=%.1e builds: static=%ld discharge=%ld "
+                    "round_ratio_cpu: static=%.2f discharge=%.2f\n",
                     n, threads, c.model.c_str(), c.w, r[0], ratio(0), r[1], ratio(1), r[2], ratio(2), r[3], ratio(3),
-                    c.bridges, c.wallBridges, err, c.buildsStatic, c.buildsDischarge);
+                    c.bridges, c.wallBridges, err, c.buildsStatic, c.buildsDischarge,
+                    roundRatio(&Case::staticCpuRates), roundRatio(&Case::dischargeCpuRates));
         if (!save.empty()) {
             char name[64];
             std::snprintf(name, sizeof name, "_%s_%.2f.ck", c.model.c_str(), c.w);
