@@ -15,6 +15,7 @@
 #include <omp.h>
 
 #include <cstddef>
+#include <cstdint>
 
 #include <algorithm>
 #include <cmath>
@@ -162,9 +163,13 @@ DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const Hot
                     _mm256_store_si256(reinterpret_cast<__m256i*>(kq), kv);
                     for (int q = 0; q < 8; ++q) __builtin_prefetch(hist + static_cast<std::ptrdiff_t>(kq[q]) * H);
                 } else {
-                    const double* hk = hist + static_cast<std::ptrdiff_t>(k) * H;
-                    for (int o = 0; o < 8 * H; o += 8) __builtin_prefetch(hk + o);  // a line per 8 doubles
-                    if constexpr (H % 8 != 0) __builtin_prefetch(hk + 8 * H - 1);  // an unaligned range's last line
+                    // (addresses as integers: the last group's lines may lie past the array's end)
+                    const std::uintptr_t hk = reinterpret_cast<std::uintptr_t>(hist) +
+                                              static_cast<std::uintptr_t>(k) * H * sizeof(double);
+                    for (int o = 0; o < 8 * H; o += 8)  // a line per 8 doubles
+                        __builtin_prefetch(reinterpret_cast<const void*>(hk + o * sizeof(double)));
+                    if constexpr (H % 8 != 0)  // an unaligned range's last line
+                        __builtin_prefetch(reinterpret_cast<const void*>(hk + (8 * H - 1) * sizeof(double)));
                 }
             }
         }
