@@ -82,8 +82,8 @@ constexpr int kBeyondFlush = 32;
 // the history array is beyond L2. No mask, no loop over the kept lanes: that loop (a prefetch per
 // kept pair, found by count-trailing-zeros) cost more than it saved while the histories were
 // cached - 1-9 % on the dry 10,000 bed - and took 7 % of the wet 20,000 bed's pair loop itself.
-// In-process A/B of the two (same bits), chunks alternating, median of 12-16 chunks: wet hopper
-// 20,000 Willett w 30 % +7 % / +5 % (static / discharge, 2 runs), 4000 +3 % / +4 % (from 0 bytes
+// In-process A/B of the two (same bits), chunks alternating, median of 12-18 chunks: wet hopper
+// 20,000 Willett w 30 % +7-8 % / +5 % (static / discharge, 2 runs), 4000 +3 % / +4 % (from 0 bytes
 // against none); dry 160,000 +4.5 % / +3.4 %, 80,000 +1 % / +1 %, 20,000 +5 % / +3 % (against
 // none), 10,000 +1 % / +1 %; dry 4000 (0.5 MB of histories) -1 % / 0: hence the threshold.
 constexpr std::size_t kPrefetchHistoryFrom = std::size_t(1) << 20;  // bytes of the history array
