@@ -1,18 +1,26 @@
 // Cost per particle-step against N in one process (issue 3's flatness target: within 20 % from
 // 10,000 to 160,000 particles). The settled beds of bench/cost_vs_n.sh (DIR/settled_E2.7e6_N.chk)
 // are loaded side by side and stepped in interleaved chunks of about the same work (-chunk
-// particle-steps each), the scene furthest behind going next, so that every size sees the same
-// phases of a shared machine whose speed swings by tens of percent within a minute - separate
-// runs one after the other do not (cost_vs_n.sh's per-round ratios spread over 0.9-1.7). Each
-// scene runs the static bed (-static steps on the closed gate), then the gate opens and it
-// discharges for -discharge seconds; CPU time is counted per scene.
+// particle-steps each), the scene with the least CPU time in the phase going next, so that every
+// size sees the same phases of a shared machine whose speed swings by tens of percent within
+// seconds - separate runs one after the other do not (cost_vs_n.sh's per-round ratios spread over
+// 0.9-1.7). Each scene runs the static bed (-static steps on the closed gate), then the gate opens
+// and it discharges for -discharge seconds; CPU time is counted per scene.
+//
+// Equal CPU shares: a smaller scene finishes a phase long before the largest one (10,000
+// particles 16 times sooner than 160,000), so it repeats the phase from a checkpoint of the
+// phase's start (the same steps, bitwise, each time: restart equality) until the largest scene
+// is through; its cost is that of all its passes, spread over the whole phase. (Stepping the
+// sizes pass for pass instead sampled the small scene's cost in a few short windows: 10,000's
+// static cost moved by 25 % between runs.) Every pass starts from a load, so the first, too; the
+// loads are not timed, the first step's list build is.
 //
 //   bench_cost_vs_n DIR N1 N2 ... [-static 1500] [-discharge 0.2] [-chunk 2e6]
 //   e.g. build/libDEM/bench_cost_vs_n /tmp/dem_beds 10000 160000
 //
 // One thread. The scenes' caches are cold at the start of each chunk (the other scenes ran in
 // between): with chunks of 2e6 particle-steps (200 steps of 10,000 particles) that is one step in
-// a couple of hundred.
+// a couple of hundred. The phases' start checkpoints go to $TMPDIR (or /tmp) and are removed.
 #include "dem/system.hpp"
 #include "hopper_scene.hpp"
 
@@ -24,6 +32,7 @@
 #include <memory>
 #include <string>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 using namespace dem;
@@ -39,10 +48,15 @@ struct Scene {
     long n = 0;
     std::unique_ptr<System> sys;
     int gate = -1;
-    long done = 0;            // steps of the current phase
+    long done = 0;            // steps of the current pass
+    int passes[2] = {0, 0};   // complete passes of each phase
+    std::vector<double> passCost[2];  // CPU time per particle-step of each pass
+    double passCpu = 0, passWork = 0;
+    std::string start;        // checkpoint of the current phase's start
     double cpu[2] = {0, 0};   // static, discharge
     double work[2] = {0, 0};  // particle-steps
     double contactWork[2] = {0, 0};  // contact-steps (particle and wall contacts after each chunk, x its steps)
+    long listBuilds[2] = {0, 0}, candidateBuilds[2] = {0, 0};  // per phase
 };
 
 std::unique_ptr<System> makeSystem() {
@@ -114,46 +128,92 @@ int main(int argc, char** argv) {
         std::printf("loaded %s: %zu particles\n", path.c_str(), sc.sys->size());
     }
     const long dischargeSteps = static_cast<long>(discharge / scenes[0].sys->dt());
+    const char* tmp = std::getenv("TMPDIR");
+    const std::string tmpDir = tmp && *tmp ? tmp : "/tmp";
+    auto load = [&](Scene& sc, int phase) {
+        sc.sys->readCheckpoint(sc.start);
+        sc.sys->setWallActive(sc.gate, phase == 0);
+        sc.done = 0;
+        sc.passCpu = sc.passWork = 0;
+    };
     for (int phase = 0; phase < 2; ++phase) {
         const long steps = phase == 0 ? staticSteps : dischargeSteps;
+        if (steps == 0) break;
         for (Scene& sc : scenes) {
-            sc.done = 0;
-            if (phase == 1) sc.sys->setWallActive(sc.gate, false);
+            char name[4096];
+            std::snprintf(name, sizeof name, "%s/bench_cost_vs_n_%ld_XXXXXX", tmpDir.c_str(), sc.n);
+            const int fd = mkstemp(name);
+            if (fd < 0) {
+                std::fprintf(stderr, "bench_cost_vs_n: cannot create a checkpoint in %s (set TMPDIR)\n", tmpDir.c_str());
+                return 1;
+            }
+            close(fd);
+            if (!sc.start.empty()) std::remove(sc.start.c_str());
+            sc.start = name;
+            sc.sys->writeCheckpoint(sc.start);
+            load(sc, phase);
         }
         for (;;) {
-            Scene* next = nullptr;  // the scene furthest behind
-            for (Scene& sc : scenes)
-                if (sc.done < steps && (!next || sc.done < next->done)) next = &sc;
+            // a pass that is started is finished; a new one starts while some scene has none
+            const bool firstPassesOpen =
+                std::any_of(scenes.begin(), scenes.end(), [&](const Scene& sc) { return sc.passes[phase] == 0; });
+            Scene* next = nullptr;  // the scene with the least CPU time in this phase
+            for (Scene& sc : scenes) {
+                const bool running = sc.done > 0 || firstPassesOpen;
+                if (running && (!next || sc.cpu[phase] < next->cpu[phase])) next = &sc;
+            }
             if (!next) break;
+            if (next->done == 0 && next->passes[phase] > 0) load(*next, phase);  // a pass more
             const long k = std::min(steps - next->done,
                                     std::max(1L, std::lround(chunk / double(std::max<std::size_t>(next->sys->size(), 1)))));
-            next->work[phase] += double(next->sys->size()) * double(k);
+            const double w = double(next->sys->size()) * double(k);
+            const long lb = next->sys->neighbourBuilds(), cb = next->sys->contactCandidateBuilds();
             const double c0 = cpuNow();
             next->sys->step(k);
-            next->cpu[phase] += cpuNow() - c0;
+            const double c = cpuNow() - c0;
+            next->cpu[phase] += c;
+            next->work[phase] += w;
+            next->passCpu += c;
+            next->passWork += w;
+            next->listBuilds[phase] += next->sys->neighbourBuilds() - lb;
+            next->candidateBuilds[phase] += next->sys->contactCandidateBuilds() - cb;
             next->done += k;
             const Diagnostics d = next->sys->diagnostics();  // (not timed)
             next->contactWork[phase] += double(d.contacts + d.wallContacts) * double(k);
+            if (next->done == steps) {
+                ++next->passes[phase];
+                next->passCost[phase].push_back(next->passCpu / next->passWork);
+                next->done = 0;
+            }
         }
     }
+    for (Scene& sc : scenes)
+        if (!sc.start.empty()) std::remove(sc.start.c_str());
     // A taller bed is a different bed: its particles have more contacts each (10k: 2.6 + 0.17 wall,
     // 160k: 3.05 + 0.07 after settling), so the cost per contact-step is printed beside the cost
     // per particle-step (the target's measure)
+    auto lo = [](const Scene& sc, int ph) {
+        return sc.passCost[ph].empty() ? 0.0 : 1e9 * *std::min_element(sc.passCost[ph].begin(), sc.passCost[ph].end());
+    };
+    auto hi = [](const Scene& sc, int ph) {
+        return sc.passCost[ph].empty() ? 0.0 : 1e9 * *std::max_element(sc.passCost[ph].begin(), sc.passCost[ph].end());
+    };
     for (const Scene& sc : scenes)
         std::printf("N %7ld static %6.1f ns discharge %6.1f ns per CPU particle-step; contacts per particle %.2f / %.2f, "
-                    "%5.1f / %5.1f ns per contact-step (%zu particles left)\n",
+                    "%5.1f / %5.1f ns per contact-step (%zu particles left); passes %d / %d (per pass %.1f-%.1f / "
+                    "%.1f-%.1f ns); list builds %ld / %ld, contact candidate builds %ld / %ld (all passes)\n",
                     sc.n, 1e9 * sc.cpu[0] / sc.work[0], 1e9 * sc.cpu[1] / std::max(sc.work[1], 1.0),
                     sc.contactWork[0] / sc.work[0], sc.contactWork[1] / std::max(sc.work[1], 1.0),
                     1e9 * sc.cpu[0] / std::max(sc.contactWork[0], 1.0), 1e9 * sc.cpu[1] / std::max(sc.contactWork[1], 1.0),
-                    sc.sys->size());
-    const Scene &lo = scenes.front(), &hi = scenes.back();
+                    sc.sys->size(), sc.passes[0], sc.passes[1], lo(sc, 0), hi(sc, 0), lo(sc, 1), hi(sc, 1), sc.listBuilds[0], sc.listBuilds[1], sc.candidateBuilds[0], sc.candidateBuilds[1]);
+    const Scene &first = scenes.front(), &last = scenes.back();
     auto perStep = [](const Scene& sc, int ph) { return sc.cpu[ph] / std::max(sc.work[ph], 1.0); };
     auto perContact = [](const Scene& sc, int ph) { return sc.cpu[ph] / std::max(sc.contactWork[ph], 1.0); };
     // -discharge 0: the static bed alone (its ratios printed as 0)
     auto ratio = [&](double a, double b) { return dischargeSteps > 0 || b > 0.0 ? a / b : 0.0; };
     std::printf("RESULT cost_vs_n_interleaved %ld -> %ld: static x %.3f, discharge x %.3f (target <= 1.20); "
                 "per contact-step: static x %.3f, discharge x %.3f\n",
-                lo.n, hi.n, perStep(hi, 0) / perStep(lo, 0), ratio(perStep(hi, 1), perStep(lo, 1)),
-                perContact(hi, 0) / perContact(lo, 0), ratio(perContact(hi, 1), perContact(lo, 1)));
+                first.n, last.n, perStep(last, 0) / perStep(first, 0), ratio(perStep(last, 1), perStep(first, 1)),
+                perContact(last, 0) / perContact(first, 0), ratio(perContact(last, 1), perContact(first, 1)));
     return 0;
 }
