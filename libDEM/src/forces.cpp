@@ -87,6 +87,18 @@ constexpr int kBeyondFlush = 32;
 // against none); dry 160,000 +4.5 % / +3.4 %, 80,000 +1 % / +1 %, 20,000 +5 % / +3 % (against
 // none), 10,000 +1 % / +1 %; dry 4000 (0.5 MB of histories) -1 % / 0: hence the threshold.
 constexpr std::size_t kPrefetchHistoryFrom = std::size_t(1) << 20;  // bytes of the history array
+// Beyond the last-level cache (the settled 160,000 bed's arrays are ~20x its 32 MB) the pair loop
+// stalled on lines that the hardware prefetchers do not bring in time: a profile of that bed's static
+// phase put 11 % of pass 1's samples on the load of a candidate's active flag (act[lpos[q]]: a
+// forward walk with gaps through a 0.8 MB array) against 2 % in the 10,000 bed, and 6 % on the next
+// row's start. So the candidates' rows prefetch the flag kPrefetchActive pairs ahead, their partner
+// and position arrays kPrefetchCandidates ahead, the row starts kPrefetchRowStarts ahead, and every
+// row the own entry of the row kPrefetchRows ahead. In-process A/B (same bits, alternating chunks,
+// median of 18-20): 160,000 static +7-8 %, discharge +4.5 %; 10,000 and 20,000 within +-1 %.
+constexpr Index kPrefetchActive = 64;      // candidate pairs ahead
+constexpr Index kPrefetchCandidates = 160;  // candidate pairs ahead
+constexpr Index kPrefetchRowStarts = 64;    // rows ahead
+constexpr Index kPrefetchRows = 16;         // rows ahead
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
                          [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist, bool prefetchHist,
@@ -142,6 +154,11 @@ DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const Hot
         __mmask8 am;
         __m256i kv;
         if constexpr (Cand) {
+            if (k + kPrefetchActive < kEnd) __builtin_prefetch(act + lpos[k + kPrefetchActive], 1);
+            if (k + kPrefetchCandidates < kEnd) {
+                __builtin_prefetch(lpos + k + kPrefetchCandidates);
+                __builtin_prefetch(nbr + k + kPrefetchCandidates);
+            }
             kv = _mm256_maskz_loadu_epi32(lm, lpos + k);
             unsigned a = 0;
             for (int q = 0; q < cnt; ++q) a |= static_cast<unsigned>(act[lpos[k + q]] != 0) << q;
@@ -216,6 +233,12 @@ DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const Hot
 #else
 #define DEM_ROW_LANES 0
 #endif
+
+// Row i's own entry of the gather array, both lines (kPrefetchRows).
+DEM_INLINE void prefetchRowEntry(const HotParticle* HP, Index i) {
+    __builtin_prefetch(&HP[i]);
+    __builtin_prefetch(reinterpret_cast<const char*>(&HP[i]) + 64);
+}
 
 // Shared by the pair loop's touching and bridged branches.
 // The relative motion at the contact point and the pair's per-particle data; returns the lever
@@ -716,15 +739,19 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         const Index* ck = s.cand.k.data();
         const Index cEnd = cs[N];
 #pragma omp for schedule(static) nowait
-        for (Index i = 0; i < N; ++i)
+        for (Index i = 0; i < N; ++i) {
+            if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
+            if (i + kPrefetchRowStarts <= N) __builtin_prefetch(cs + i + kPrefetchRowStarts);
             if (cs[i] != cs[i + 1])
                 rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, i, cs[i], cs[i + 1],
                                               cEnd, F, T, processT, processB);
+        }
     } else
 #endif
 #pragma omp for schedule(static) nowait
     for (Index i = 0; i < N; ++i) {
         const Index kb = start[i], ke = start[i + 1];
+        if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
         if (kb == ke) continue;
         const HotParticle& hi = HP[i];
         const Vec3 xi = hi.x;
