@@ -58,6 +58,13 @@ constexpr bool kBridgeLanes = kWetLanes<Law> && std::is_same_v<typename Law::Adh
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
 #define DEM_ROW_LANES 1
 constexpr Index kPrefetchLanes = 32;  // list pairs ahead
+// From this many particles the partners are fetched kPrefetchLanesFar pairs ahead: the gather array
+// (8 MB here) and the step's other arrays are beyond the last-level cache, and a partner in the
+// layer of cells above is first read this step from memory. In-process A/B at 160,000 (same bits,
+// median of 20-24 chunks), distance 48 / 64 / 96 / 128 against 32: static +5 / +6 / +6.5 / +4 %,
+// discharge (64) +3.7 %; at 10,000 and 20,000 64 was 1.5 % and 0.8 % slower in the static bed.
+constexpr Index kPrefetchLanesFarFrom = 65536;
+constexpr Index kPrefetchLanesFar = 64;
 // Pass 1 of one list row with AVX-512, 8 list pairs at a time: the partners' positions, radii
 // and inverse masses gathered from the packed array, the touch test in lanes, and the kept pairs
 // appended in list order with compress stores. Every value is the one the scalar loop computes
@@ -102,7 +109,7 @@ constexpr Index kPrefetchRows = 16;         // rows ahead
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
                          [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist, bool prefetchHist,
-                         Index i, Index kb, Index ke, Index kEnd, const Vec3* F, const Vec3* T, Process& process,
+                         Index prefetchLanes, Index i, Index kb, Index ke, Index kEnd, const Vec3* F, const Vec3* T, Process& process,
                          [[maybe_unused]] ProcessBeyond& processBeyond) {
     if constexpr (Wet) {
         if (bb.n >= kBeyondFlush) {
@@ -128,10 +135,10 @@ DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const Hot
             }
         }
         const int cnt = static_cast<int>(std::min<Index>(8, ke - k));
-        // the partners' line (x, r, invM) misses the caches: fetch those kPrefetchLanes pairs ahead
+        // the partners' line (x, r, invM) misses the caches: fetch those prefetchLanes pairs ahead
         for (int q = 0; q < cnt; ++q)
-            if (k + q + kPrefetchLanes < kEnd) {
-                const Index jp = nbr[k + q + kPrefetchLanes];
+            if (k + q + prefetchLanes < kEnd) {
+                const Index jp = nbr[k + q + prefetchLanes];
                 __builtin_prefetch(&HP[jp]);
                 __builtin_prefetch(reinterpret_cast<const char*>(&HP[jp]) + 64);
                 __builtin_prefetch(&F[jp], 1);
@@ -733,6 +740,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     // pass 1, over this thread's rows (static schedule: one contiguous chunk, in order)
 #if DEM_ROW_LANES
     [[maybe_unused]] const bool prefetchHist = s.hist.size() * sizeof(double) >= kPrefetchHistoryFrom;
+    [[maybe_unused]] const Index prefetchLanes = N >= kPrefetchLanesFarFrom ? kPrefetchLanesFar : kPrefetchLanes;
     if (s.cand.on && s.cand.start.size() == p.size() + 1) {  // the contact candidates' rows
         const Index* cs = s.cand.start.data();
         const Index* cj = s.cand.j.data();
@@ -743,8 +751,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
             if (i + kPrefetchRowStarts <= N) __builtin_prefetch(cs + i + kPrefetchRowStarts);
             if (cs[i] != cs[i + 1])
-                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, i, cs[i], cs[i + 1],
-                                              cEnd, F, T, processT, processB);
+                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, prefetchLanes, i,
+                                              cs[i], cs[i + 1], cEnd, F, T, processT, processB);
         }
     } else
 #endif
@@ -757,8 +765,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
         const Vec3 xi = hi.x;
         const double Ri = hi.r;
 #if DEM_ROW_LANES
-        rowLanes<A::enabled, H, false>(batchT, batchB, HP, nbr, nullptr, act, hist, prefetchHist, i, kb, ke, kEnd, F, T,
-                                       processT, processB);
+        rowLanes<A::enabled, H, false>(batchT, batchB, HP, nbr, nullptr, act, hist, prefetchHist, prefetchLanes, i, kb,
+                                       ke, kEnd, F, T, processT, processB);
         continue;
 #endif
         for (Index k = kb; k < ke; ++k) {
