@@ -186,6 +186,9 @@ struct System::State {
     // (forceInit, one thread), so the force pass need not copy or initialise them again
     bool hotFresh = false;
     bool forceInit = false;
+    // how far ahead in the arrays the list's pairs reach: the largest j - i over its pairs (i the
+    // row), set by each build; the pair loop prefetches the particles there (forces.cpp)
+    Index listAhead = 0;
     const void* adhesionData = nullptr;  // handed to adhesion slots as ContactGeometry::user
     std::unique_ptr<WetState> wet;       // liquid bridges (adhesion liquidBridge)
     // threads
