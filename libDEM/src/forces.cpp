@@ -36,6 +36,7 @@ namespace {
 // are bitwise the same.
 constexpr Index kPrefetch = 12;  // list pairs ahead
 constexpr Index kPrefetchWall = 12;  // near-wall particles ahead
+constexpr Index kPrefetchRows = 16;  // rows ahead: the row's own gather entry (see kPrefetchActive)
 
 // The dry laws whose touching contacts pass 3 evaluates lane by lane in one vectorised loop
 // (dryContactLanes): Hertz or linear normal force, incremental Hertz-Mindlin tangential
@@ -105,7 +106,6 @@ constexpr std::size_t kPrefetchHistoryFrom = std::size_t(1) << 20;  // bytes of 
 constexpr Index kPrefetchActive = 64;      // candidate pairs ahead
 constexpr Index kPrefetchCandidates = 160;  // candidate pairs ahead
 constexpr Index kPrefetchRowStarts = 64;    // rows ahead
-constexpr Index kPrefetchRows = 16;         // rows ahead
 // The rows' partners in the layer of cells above (the arrays are sorted by cell, z slowest) are read
 // here for the first time in the step: at row i, the particle State::listAhead entries ahead (the
 // list's farthest partner) is prefetched - its gather entry and its force and torque - so that the
