@@ -106,17 +106,11 @@ constexpr std::size_t kPrefetchHistoryFrom = std::size_t(1) << 20;  // bytes of 
 constexpr Index kPrefetchActive = 64;      // candidate pairs ahead
 constexpr Index kPrefetchCandidates = 160;  // candidate pairs ahead
 constexpr Index kPrefetchRowStarts = 64;    // rows ahead
-// The rows' partners in the layer of cells above (the arrays are sorted by cell, z slowest) are read
-// here for the first time in the step: at row i, the particle State::listAhead entries ahead (the
-// list's farthest partner) is prefetched - its gather entry and its force and torque - so that the
-// front of first reads moves one particle per row ahead of them (kPrefetchLanes* catch the rest).
-// In-process A/B (same bits, median of 18-20 chunks): 160,000 static +5.5 %, discharge +3.3 %
-// (State::listAhead + 64: +2.4 / +0.9 %); 10,000 +2 % / 0, 20,000 +3.8 % / +0.8 % (noisier).
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
                          [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist, bool prefetchHist,
-                         Index prefetchLanes, Index i, Index kb, Index ke, Index kEnd, const Vec3* F, const Vec3* T, Process& process,
-                         [[maybe_unused]] ProcessBeyond& processBeyond) {
+                         Index prefetchLanes, Index i, Index kb, Index ke, Index kEnd, const Vec3* F, const Vec3* T,
+                         Process& process, [[maybe_unused]] ProcessBeyond& processBeyond) {
     if constexpr (Wet) {
         if (bb.n >= kBeyondFlush) {
             process();
@@ -253,7 +247,13 @@ DEM_INLINE void prefetchRowEntry(const HotParticle* HP, Index i) {
     __builtin_prefetch(reinterpret_cast<const char*>(&HP[i]) + 64);
 }
 
-// Particle f's gather entry, force and torque, ahead of the first pair that reads them (State::listAhead).
+// Particle f's gather entry, force and torque, ahead of the first pair that reads them.
+// The rows' partners in the layer of cells above (the arrays are sorted by cell, z slowest) are the
+// pair loop's first reads of those particles in the step: at row i, the particle State::listAhead entries ahead (the
+// list's farthest partner) is prefetched - its gather entry and its force and torque - so that the
+// front of first reads moves one particle per row ahead of them (kPrefetchLanes* catch the rest).
+// In-process A/B (same bits, median of 18-20 chunks): 160,000 static +5.5 %, discharge +3.3 %
+// (State::listAhead + 64: +2.4 / +0.9 %); 10,000 +2 % / 0, 20,000 +3.8 % / +0.8 % (noisier).
 DEM_INLINE void prefetchFront(const HotParticle* HP, const Vec3* F, const Vec3* T, Index f) {
     prefetchRowEntry(HP, f);
     __builtin_prefetch(&F[f], 1);
