@@ -33,6 +33,7 @@
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <utility>
 #include <vector>
 
 using namespace dem;
@@ -192,20 +193,24 @@ int main(int argc, char** argv) {
     // A taller bed is a different bed: its particles have more contacts each (10k: 2.6 + 0.17 wall,
     // 160k: 3.05 + 0.07 after settling), so the cost per contact-step is printed beside the cost
     // per particle-step (the target's measure)
-    auto lo = [](const Scene& sc, int ph) {
-        return sc.passCost[ph].empty() ? 0.0 : 1e9 * *std::min_element(sc.passCost[ph].begin(), sc.passCost[ph].end());
+    // the cheapest and the dearest pass of a phase [ns per particle-step]
+    auto spread = [](const Scene& sc, int ph) {
+        const std::vector<double>& c = sc.passCost[ph];
+        if (c.empty()) return std::pair<double, double>(0.0, 0.0);
+        const auto mm = std::minmax_element(c.begin(), c.end());
+        return std::pair<double, double>(1e9 * *mm.first, 1e9 * *mm.second);
     };
-    auto hi = [](const Scene& sc, int ph) {
-        return sc.passCost[ph].empty() ? 0.0 : 1e9 * *std::max_element(sc.passCost[ph].begin(), sc.passCost[ph].end());
-    };
-    for (const Scene& sc : scenes)
+    for (const Scene& sc : scenes) {
+        const auto s0 = spread(sc, 0), s1 = spread(sc, 1);
         std::printf("N %7ld static %6.1f ns discharge %6.1f ns per CPU particle-step; contacts per particle %.2f / %.2f, "
                     "%5.1f / %5.1f ns per contact-step (%zu particles left); passes %d / %d (per pass %.1f-%.1f / "
                     "%.1f-%.1f ns); list builds %ld / %ld, contact candidate builds %ld / %ld (all passes)\n",
                     sc.n, 1e9 * sc.cpu[0] / sc.work[0], 1e9 * sc.cpu[1] / std::max(sc.work[1], 1.0),
                     sc.contactWork[0] / sc.work[0], sc.contactWork[1] / std::max(sc.work[1], 1.0),
                     1e9 * sc.cpu[0] / std::max(sc.contactWork[0], 1.0), 1e9 * sc.cpu[1] / std::max(sc.contactWork[1], 1.0),
-                    sc.sys->size(), sc.passes[0], sc.passes[1], lo(sc, 0), hi(sc, 0), lo(sc, 1), hi(sc, 1), sc.listBuilds[0], sc.listBuilds[1], sc.candidateBuilds[0], sc.candidateBuilds[1]);
+                    sc.sys->size(), sc.passes[0], sc.passes[1], s0.first, s0.second, s1.first, s1.second,
+                    sc.listBuilds[0], sc.listBuilds[1], sc.candidateBuilds[0], sc.candidateBuilds[1]);
+    }
     const Scene &first = scenes.front(), &last = scenes.back();
     auto perStep = [](const Scene& sc, int ph) { return sc.cpu[ph] / std::max(sc.work[ph], 1.0); };
     auto perContact = [](const Scene& sc, int ph) { return sc.cpu[ph] / std::max(sc.contactWork[ph], 1.0); };

@@ -249,9 +249,9 @@ DEM_INLINE void prefetchRowEntry(const HotParticle* HP, Index i) {
 
 // Particle f's gather entry, force and torque, ahead of the first pair that reads them.
 // The rows' partners in the layer of cells above (the arrays are sorted by cell, z slowest) are the
-// pair loop's first reads of those particles in the step: at row i, the particle State::listAhead entries ahead (the
-// list's farthest partner) is prefetched - its gather entry and its force and torque - so that the
-// front of first reads moves one particle per row ahead of them (kPrefetchLanes* catch the rest).
+// pair loop's first reads of those particles in the step: at row i, the particle State::listAhead
+// entries ahead (the list's farthest partner) is prefetched, so that the front of first reads moves
+// one particle per row ahead of them (kPrefetchLanes* catch the rest).
 // In-process A/B (same bits, median of 18-20 chunks): 160,000 static +5.5 %, discharge +3.3 %
 // (State::listAhead + 64: +2.4 / +0.9 %); 10,000 +2 % / 0, 20,000 +3.8 % / +0.8 % (noisier).
 DEM_INLINE void prefetchFront(const HotParticle* HP, const Vec3* F, const Vec3* T, Index f) {

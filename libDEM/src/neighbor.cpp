@@ -397,10 +397,10 @@ void buildNeighbourListImpl(System::State& s, bool restoring, const std::vector<
     }
     s.hist.assign(static_cast<std::size_t>(s.start[N]) * H, 0.0);
     s.active.assign(s.start[N], 0);
-    s.listAhead = 0;
+    Index ahead = 0;
     for (std::size_t i = 0; i < N; ++i)
-        for (Index k = s.start[i]; k < s.start[i + 1]; ++k)
-            s.listAhead = std::max(s.listAhead, s.nbr[k] - static_cast<Index>(i));
+        for (Index k = s.start[i]; k < s.start[i + 1]; ++k) ahead = std::max(ahead, s.nbr[k] - static_cast<Index>(i));
+    s.listAhead = ahead;
 
     // 5. carry histories over by global id
     if (!oldStart.empty()) {
