@@ -97,7 +97,7 @@ void writeContactNetworkVTP(const std::string& path, const std::vector<NetworkCo
     dataArray(o, "Int64", "connectivity", 1, conn, binary);
     dataArray(o, "Int64", "offsets", 1, offs, binary);
     o << "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-    atomicWrite(path, o.str());
+    writeFileAtomically(path, o.str());
 }
 
 }  // namespace dem

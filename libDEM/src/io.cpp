@@ -4,6 +4,7 @@
 #include "vtk_xml.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -59,7 +60,7 @@ void System::writeVTP(const std::string& path, bool binary) const {
     dataArray(o, "Int64", "connectivity", 1, conn, binary);
     dataArray(o, "Int64", "offsets", 1, offs, binary);
     o << "      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-    atomicWrite(path, o.str());
+    writeFileAtomically(path, o.str());
 }
 
 void System::addToPVD(const std::string& pvdPath, const std::string& vtpFile) {
@@ -72,7 +73,7 @@ void System::addToPVD(const std::string& pvdPath, const std::string& vtpFile) {
     for (const auto& e : s.pvd)
         o << "    <DataSet timestep=\"" << e.first << "\" group=\"\" part=\"0\" file=\"" << e.second << "\"/>\n";
     o << "  </Collection>\n</VTKFile>\n";
-    atomicWrite(pvdPath, o.str());
+    writeFileAtomically(pvdPath, o.str());
 }
 
 // ---------------------------------------------------------------- checkpoint
@@ -80,7 +81,9 @@ namespace {
 constexpr char kMagic[8] = {'L', 'I', 'B', 'D', 'E', 'M', 'C', 'K'};
 // 1: original; 2: Particles::liquid; 3: OutletRecord::liquid and the wet block (reach, left
 // liquid, counters). Versions 1 and 2 are still read (liquid 0 when absent).
-constexpr std::uint32_t kVersion = 4;  // 4: State::wallReachTaken (liquid bridges)
+// 4: State::wallReachTaken (liquid bridges); 5: the application's note right after the version,
+// and the materials (name, E, nu, rho, rigid) after the counts.
+constexpr std::uint32_t kVersion = 5;
 // OutletRecord before version 3
 struct OutletRecordV2 {
     double time;
@@ -139,14 +142,23 @@ struct Reader {
 };
 }  // namespace
 
-void System::writeCheckpoint(const std::string& path) const {
+void System::writeCheckpoint(const std::string& path, const std::string& note) const {
     const State& s = *s_;
     Writer w;
     w.b.append(kMagic, 8);
     w.put(kVersion);
+    w.str(note);
     w.str(s.lawName);
     w.put<std::int32_t>(s.nMat);
     w.put<std::int32_t>(s.H);
+    for (int m = 0; m < s.materials.size(); ++m) {
+        const Material& mat = s.materials[m];
+        w.str(mat.name);
+        w.put(mat.youngsModulus);
+        w.put(mat.poissonRatio);
+        w.put(mat.density);
+        w.put<std::uint8_t>(mat.rigid);
+    }
     w.put(s.time);
     w.put<std::int64_t>(s.step);
     w.put(s.dt);
@@ -197,23 +209,74 @@ void System::writeCheckpoint(const std::string& path) const {
         r << ins.rng;
         w.str(r.str());
     }
-    atomicWrite(path, w.b);
+    writeFileAtomically(path, w.b, true);  // a restart point: durable before its name appears
+}
+
+namespace {
+
+std::string readWholeFile(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw InputError("cannot open checkpoint '" + path + "'");
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+// Checks the magic and the version; leaves r after the version (and the note from version 5).
+std::uint32_t readHeader(Reader& r, std::string* note) {
+    r.need(8);
+    if (std::memcmp(r.b.data(), kMagic, 8) != 0) throw InputError("'" + r.file + "' is not a libDEM checkpoint");
+    r.pos = 8;
+    const auto version = r.get<std::uint32_t>();
+    if (version < 1 || version > kVersion)
+        throw InputError("checkpoint '" + r.file + "' has version " + std::to_string(version) +
+                         ", this libDEM reads 1 to " + std::to_string(kVersion));
+    const std::string n = version >= 5 ? r.str() : std::string();
+    if (note) *note = n;
+    return version;
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+// A restored state that holds a NaN or an impossible value would fail at its first step far from
+// the cause (a floating-point trap, or a wrong result): refuse it here, naming the particle.
+void checkRestoredParticles(const Particles& p, const std::string& file) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const char* bad = nullptr;
+        if (!finite(p.x[i])) bad = "position";
+        else if (!finite(p.v[i])) bad = "velocity";
+        else if (!finite(p.omega[i])) bad = "angular velocity";
+        else if (!(std::isfinite(p.radius[i]) && p.radius[i] > 0)) bad = "radius";
+        else if (!(std::isfinite(p.invMass[i]) && p.invMass[i] >= 0)) bad = "mass";
+        else if (!(std::isfinite(p.invInertia[i]) && p.invInertia[i] >= 0)) bad = "moment of inertia";
+        else if (!(std::isfinite(p.liquid[i]) && p.liquid[i] >= 0)) bad = "film liquid";
+        else if (!finite(p.fExt[i]) || !finite(p.torqueExt[i])) bad = "external force";
+        if (bad) {
+            std::ostringstream m;
+            m.precision(6);
+            m << "checkpoint '" << file << "' is damaged: particle id " << p.id[i] << " (of " << p.size()
+              << ") has the " << bad << " x (" << p.x[i].transpose() << "), v (" << p.v[i].transpose()
+              << "), radius " << p.radius[i] << ", film " << p.liquid[i]
+              << "; restart from an earlier time";
+            throw InputError(m.str());
+        }
+    }
+}
+
+}  // namespace
+
+std::string System::checkpointNote(const std::string& path) {
+    const std::string b = readWholeFile(path);
+    Reader r{b, 0, path};
+    std::string note;
+    readHeader(r, &note);
+    return note;
 }
 
 void System::readCheckpoint(const std::string& path) {
     State& s = *s_;
     if (!s.isSetup) setup();
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw InputError("cannot open checkpoint '" + path + "'");
-    std::string b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string b = readWholeFile(path);
     Reader r{b, 0, path};
-    r.need(8);
-    if (std::memcmp(b.data(), kMagic, 8) != 0) throw InputError("'" + path + "' is not a libDEM checkpoint");
-    r.pos = 8;
-    const auto version = r.get<std::uint32_t>();
-    if (version < 1 || version > kVersion)
-        throw InputError("checkpoint '" + path + "' has version " + std::to_string(version) + ", this libDEM reads " +
-                         std::to_string(kVersion));
+    const auto version = readHeader(r, nullptr);
     const std::string law = r.str();
     const int nMat = r.get<std::int32_t>(), H = r.get<std::int32_t>();
     if (law != s.lawName || nMat != s.nMat || H != s.H)
@@ -221,6 +284,27 @@ void System::readCheckpoint(const std::string& path) {
                          std::to_string(nMat) + " materials and " + std::to_string(H) +
                          " history doubles per contact; this scene has " + s.lawName + ", " +
                          std::to_string(s.nMat) + " and " + std::to_string(s.H));
+    if (version >= 5) {
+        // the particles' masses and the pair tables of the state follow from these: a scene that
+        // restarts with other materials (or in another order) would run a different state
+        for (int m = 0; m < nMat; ++m) {
+            const std::string name = r.str();
+            const double E = r.get<double>(), nu = r.get<double>(), rho = r.get<double>();
+            const bool rigid = r.get<std::uint8_t>();
+            const Material& now = s.materials[m];
+            std::ostringstream diff;
+            diff.precision(10);
+            if (name != now.name) diff << "material " << m << " is '" << now.name << "', it was '" << name << "'";
+            else if (E != now.youngsModulus) diff << "youngsModulus " << now.youngsModulus << ", it was " << E;
+            else if (nu != now.poissonRatio) diff << "poissonRatio " << now.poissonRatio << ", it was " << nu;
+            else if (rho != now.density) diff << "density " << now.density << ", it was " << rho;
+            else if (rigid != now.rigid) diff << "rigid " << now.rigid << ", it was " << rigid;
+            if (!diff.str().empty())
+                throw InputError("checkpoint '" + path + "' was written with other materials: in this scene " +
+                                 (name == now.name ? "material '" + name + "' has " : std::string()) + diff.str() +
+                                 "; a restart needs the materials of the run it continues, in the same order");
+        }
+    }
     s.time = r.get<double>();
     s.step = r.get<std::int64_t>();
     const double dt = r.get<double>();
@@ -252,6 +336,7 @@ void System::readCheckpoint(const std::string& path) {
         r.vec(a);
     });
     r.vec(s.x0);
+    checkRestoredParticles(s.p, path);
     if (version >= 3 && r.get<std::uint8_t>()) {
         const double pairRange = r.get<double>(), wallRange = r.get<double>(), left = r.get<double>();
         const auto detached = r.get<std::uint64_t>();
@@ -280,6 +365,10 @@ void System::readCheckpoint(const std::string& path) {
         pairIds.push_back(a);
         pairIds.push_back(bb);
         for (int k = 0; k < H; ++k) pairHist.push_back(r.get<double>());
+        if (!std::all_of(pairHist.end() - H, pairHist.end(), [](double v) { return std::isfinite(v); }))
+            throw InputError("checkpoint '" + path + "' is damaged: the contact history of particles " +
+                             std::to_string(a) + " and " + std::to_string(bb) +
+                             " is not finite; restart from an earlier time");
         if (s.wet && H > off && pairHist[c * H + off] > 0.0) bridged.emplace_back(a, bb);
     }
     const double wallDisp = s.wallDisp;

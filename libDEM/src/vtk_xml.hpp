@@ -1,9 +1,10 @@
 // The pieces of the built-in VTK XML writer shared by the .vtp outputs (particles: io.cpp,
 // contact network: contact_network.cpp): inline base64 data arrays as the VTK File Formats
 // document describes them (Kitware, "VTK XML formats": a UInt32 byte count, then the data, the
-// whole base64-encoded), and the atomic write (path.tmp, then renamed).
+// whole base64-encoded). Files are written with dem::writeFileAtomically.
 #pragma once
 
+#include "dem/atomic_file.hpp"
 #include "dem/errors.hpp"
 #include "dem/types.hpp"
 
@@ -39,18 +40,6 @@ inline std::string base64(const std::vector<unsigned char>& in) {
         out += '=';
     }
     return out;
-}
-
-// Writes to path + ".tmp" then renames: a reader never sees a half file.
-inline void atomicWrite(const std::string& path, const std::string& data) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary);
-        if (!f) throw InputError("cannot write '" + tmp + "'");
-        f.write(data.data(), static_cast<std::streamsize>(data.size()));
-        if (!f) throw InputError("write failed: '" + tmp + "'");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError("cannot rename '" + tmp + "' to '" + path + "'");
 }
 
 template <class T>

@@ -13,6 +13,7 @@ struct BedOptions {
     std::string tangential = "hertzMindlin";
     long count = 300;
     bool contactCandidates = true;
+    double density = 7400;  // of the particles' material
 };
 
 inline dem::System settlingBed(const BedOptions& o) {
@@ -27,7 +28,7 @@ inline dem::System settlingBed(const BedOptions& o) {
     cfg.contactCandidates = o.contactCandidates;
     cfg.log = [](const std::string&) {};
     System sys(cfg);
-    const int steel = sys.materials().add({"steel", 2.7e6, 0.3, 7400});
+    const int steel = sys.materials().add({"steel", 2.7e6, 0.3, o.density});
     const int wallMat = sys.materials().add({"wall", 2.7e6, 0.3, 7800});
     PairProperties pp;
     pp.friction = 0.3;

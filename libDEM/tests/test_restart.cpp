@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -71,5 +72,45 @@ TEST(Restart, RejectsAMismatchedScene) {
         f << "garbage";
     }
     EXPECT_THROW(a.readCheckpoint(ck), InputError);
+    std::remove(ck.c_str());
+}
+
+TEST(Restart, RefusesOtherMaterialsAndKeepsTheNote) {
+    demtest::BedOptions o;
+    o.count = 20;
+    System a = demtest::settlingBed(o);
+    a.step(10);
+    const std::string ck = ::testing::TempDir() + "libdem_restart3.ck";
+    a.writeCheckpoint(ck, "materials (steel wall);");
+    EXPECT_EQ(System::checkpointNote(ck), "materials (steel wall);");
+    o.density = 7800;  // the particles' masses are in the state: another density cannot apply
+    System b = demtest::settlingBed(o);
+    try {
+        b.readCheckpoint(ck);
+        ADD_FAILURE() << "a checkpoint of density 7400 was restored into a scene of density 7800";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("'steel' has density 7800, it was 7400"), std::string::npos) << e.what();
+    }
+    std::remove(ck.c_str());
+}
+
+TEST(Restart, RefusesANaNInTheRestoredState) {
+    demtest::BedOptions o;
+    o.count = 20;
+    System a = demtest::settlingBed(o);
+    a.step(10);
+    const GlobalId victim = a.particles().id[7];
+    a.particles().v[7].y() = std::nan("");
+    const std::string ck = ::testing::TempDir() + "libdem_restart4.ck";
+    a.writeCheckpoint(ck);
+    System b = demtest::settlingBed(o);
+    try {
+        b.readCheckpoint(ck);
+        ADD_FAILURE() << "a state with a NaN velocity was restored";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("particle id " + std::to_string(victim) + " "), std::string::npos) << m;
+        EXPECT_NE(m.find("velocity"), std::string::npos) << m;
+    }
     std::remove(ck.c_str());
 }

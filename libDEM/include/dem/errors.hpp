@@ -21,4 +21,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// A file could not be written completely (disk full, file-size limit, permissions). The message
+// names the file and the system's reason; the file that was there before is unchanged and no
+// partial file is left (see dem/atomic_file.hpp).
+class WriteError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 }  // namespace dem

@@ -233,10 +233,14 @@ public:
     void writeVTP(const std::string& path, bool binary = true) const;
     // Appends `vtpFile` at time() to the series file (rewritten atomically).
     void addToPVD(const std::string& pvdPath, const std::string& vtpFile);
-    // Versioned binary checkpoint with contact histories; written atomically.
-    void writeCheckpoint(const std::string& path) const;
-    // Restores a checkpoint into a System built with the same config,
-    // materials and walls (checked: model, material count).
+    // Versioned binary checkpoint with contact histories; written atomically and durably (fsync
+    // before the rename). `note`: the application's own record kept with the state (for example the
+    // settings of the case, to check a restart against); read back with checkpointNote.
+    void writeCheckpoint(const std::string& path, const std::string& note = std::string()) const;
+    static std::string checkpointNote(const std::string& path);  // "" for checkpoints before version 5
+    // Restores a checkpoint into a System built with the same config, materials and walls
+    // (checked: the contact law, the materials - names, order, E, nu, rho, rigid - and that every
+    // restored value is finite and physical; InputError names what differs or which particle).
     void readCheckpoint(const std::string& path);
 
     struct State;  // implementation (src/state.hpp)
