@@ -52,5 +52,23 @@ check liquidWithoutBridges "printf 'liquid { waterContent 0.1; basis volume; }\\
 check bridgesWithoutLiquid "sed -i 's/adhesion    none;             \/\/ dry/adhesion    liquidBridge;/' $P" 'demProperties' "needs the sub-dictionary 'liquid'"
 check unknownBasis "$WET 0.1 >> $P && sed -i 's/basis volume;/basis weight;/' $P" 'demProperties' 'basis = weight' 'volume mass'
 
+# ranges of libDEM and integers: refused by the reader, naming the keyword
+check nuNegative "sed -i 's/steel   { E 2.7e6; nu 0.3;/steel   { E 2.7e6; nu -0.1;/' $P" \
+    'demProperties' 'Keyword nu = -0.1' 'allowed is \[0, 0.4999\]'
+check countNotWhole "sed -i 's/count       50;/count       50.7;/' $P" 'demProperties' 'count = 50.7' 'must be a whole number'
+check gravityHuge "sed -i 's/^value .*/value           (0 0 -1e250);/' constant/g" 'constant/g' 'allowed are components \|g_i\| <= 1e4'
+check memoryBeyondTheMachine "sed -i 's/count       50;/count       100000000;/; s/distribution constant; d 2e-3;/distribution constant; d 1e-4;/' $P" \
+    'demProperties' '100000000 particles, which need at least 100 GB' 'GB available'
+check rigidParticles "sed -i 's/tank    { E 2.7e6; nu 0.3; rho 7800; }/tank    { E 2.7e6; nu 0.3; rho 7800; rigid yes; }/; s/material    steel;/material    tank;/' $P" \
+    'demProperties' 'material tank is rigid'
+check discInnerRadius "sed -i '/^    patches\$/i\\    analytic { ring { type disc; centre (0 0 0.1); normal (0 0 1); radius 0.01; rInner 0.01; material tank; } }' $P" \
+    'demProperties' 'rInner = 0.01' 'allowed is \[0, radius = 0.01\)'
+check logNormalMedianOutside "sed -i 's/distribution constant; d 2e-3;/distribution logNormal; mu 0; sigma 0.1; dmin 1e-3; dmax 3e-3;/' $P" \
+    'demProperties' 'Keyword mu = 0' 'allowed is'
+check fractionsNegative "sed -i 's/distribution constant; d 2e-3;/distribution discrete; values (1e-3 2e-3); fractions (-1 2);/' $P" \
+    'demProperties' 'fractions' 'must be >= 0 with a positive sum'
+check stlInMillimetres "$STL && mkdir -p constant/triSurface && printf 'solid mm\\n facet normal 0 0 1\\n  outer loop\\n   vertex 0 0 50\\n   vertex 40 0 50\\n   vertex 0 40 50\\n  endloop\\n endfacet\\nendsolid mm\\n' > constant/triSurface/extra.stl" \
+    'demProperties' 'walls/stl/extra/file' 'lies wholly outside the mesh' 'scale 0.001'
+
 echo "demInputErrors: $fails failed"
 [ $fails = 0 ]

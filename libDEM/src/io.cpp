@@ -307,8 +307,15 @@ void System::readCheckpoint(const std::string& path) {
     }
     s.time = r.get<double>();
     s.step = r.get<std::int64_t>();
+    // the step stays the one this scene's setup() chose from its config: the checkpoint's unless the
+    // time step's settings changed, which then apply from here on
     const double dt = r.get<double>();
-    if (s.cfg.dt <= 0.0) s.dt = dt;
+    if (dt != s.dt) {
+        std::ostringstream m;
+        m.precision(10);
+        m << "restart: time step " << s.dt << " s (the checkpoint's was " << dt << " s)";
+        s.log(m.str());
+    }
     s.nextId = r.get<std::int64_t>();
     s.builds = r.get<std::int64_t>();
     s.wallDisp = r.get<double>();

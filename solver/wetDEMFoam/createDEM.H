@@ -7,6 +7,22 @@ autoPtr<wetDEM::demCloud> demParticles;
     (
         "demProperties", runTime.constant(), mesh, IOobject::MUST_READ
     );
+    if (demHeader.typeHeaderOk<IOdictionary>(false) && Pstream::parRun())
+    {
+        // Each processor would build the whole DEM scene from its own part
+        // of the mesh (its walls, its outlets) and only the master would
+        // write: a wrong answer with exit 0. Refuse until the particles are
+        // decomposed with the mesh.
+        FatalErrorInFunction
+            << "This case has particles (constant/demProperties), and"
+            << " wetDEMFoam cannot run particles in parallel yet: each"
+            << " processor would see only its part of the walls and outlets"
+            << " and the result would be wrong." << nl
+            << "Run it serially (wetDEMFoam without -parallel, on the"
+            << " undecomposed case; reconstructPar first if it has run in"
+            << " parallel). Fluid-only cases (no constant/demProperties) run"
+            << " in parallel." << exit(FatalError);
+    }
     if (demHeader.typeHeaderOk<IOdictionary>(false))
     {
         Info<< "Creating the DEM particle scene (constant/demProperties)" << nl;

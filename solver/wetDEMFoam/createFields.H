@@ -1,4 +1,13 @@
 #include "readGravitationalAcceleration.H"
+// a gravity beyond 1e4 m/s2 (1000 g) is an input slip; 1e250 overflowed
+// to inf in the first step (a floating-point trap without a message)
+if (!(cmptMax(cmptMag(g.value())) <= 1e4))   // no squares: 1e250^2 overflows
+{
+    FatalErrorInFunction
+        << "Keyword value = " << g.value() << " in " << runTime.path()/runTime.constant()/"g"
+        << " is out of range: allowed are components |g_i| <= 1e4 m/s2 (1000 g)"
+        << exit(FatalError);
+}
 
 // The coupling dictionary decides what is solved; read and checked first.
 wetDEM::couplingProperties coupling(mesh);

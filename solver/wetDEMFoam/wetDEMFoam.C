@@ -98,6 +98,13 @@ int main(int argc, char *argv[])
             wetDEM::costSplit::scope timer(cost, wetDEM::costSplit::dem);
             demParticles->evolve();
         }
+        if (demParticles)
+        {
+            // every particle in a cell, or the run stops naming the ones
+            // that left the mesh other than through an outlet
+            wetDEM::costSplit::scope timer(cost, wetDEM::costSplit::locate);
+            demParticles->locate();
+        }
 
         if (coupling.solveFluid())
         {
@@ -162,7 +169,14 @@ int main(int argc, char *argv[])
             // not run on silently
             runTime.writeAndEnd();
         }
-        runTime.write();
+        const bool writing = runTime.writeTime();
+        if (!runTime.write() && writing)
+        {
+            FatalErrorInFunction
+                << "Writing the fluid fields of time " << runTime.timeName()
+                << " failed (the messages above name the file): the time is"
+                << " incomplete, and a restart refuses it" << exit(FatalError);
+        }
         if (demParticles)
         {
             demParticles->write();

@@ -1,6 +1,7 @@
 #include "archMonitor.H"
 #include "Time.H"
 #include "OSspecific.H"
+#include "dem/atomic_file.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -299,23 +300,21 @@ void Foam::wetDEM::archMonitor::write
     *stats_os_ << sys.time();
     writeStatistics(*stats_os_, sys, net);
     *stats_os_ << ' ' << label(crossings_) << endl;
+    checkAppended(*stats_os_);
+    checkAppended(*events_os_);
 
     // the state for a restart (read by restart()), atomically
-    const fileName path(stateDir/"archMonitor");
-    const std::string tmp = path + ".tmp";
+    std::ostringstream o;
+    o.precision(17);  // doubles read back exactly
+    o   << "# wetDEMFoam arch monitor at t = " << sys.time() << ": started,"
+        << " in an event, events, crossings, last crossing [s], mean"
+        << " interval [s], then the crossing times [s] within the rate window\n"
+        << started_ << ' ' << inEvent_ << ' ' << events_ << ' ' << crossings_
+        << ' ' << lastCrossing_ << ' ' << meanInterval_ << ' ' << recent_.size()
+        << '\n';
+    for (const double t : recent_)
     {
-        std::ofstream o(tmp);
-        o.precision(17);  // doubles read back exactly
-        o   << "# wetDEMFoam arch monitor at t = " << sys.time() << ": started,"
-            << " in an event, events, crossings, last crossing [s], mean"
-            << " interval [s], then the crossing times [s] within the rate window\n"
-            << started_ << ' ' << inEvent_ << ' ' << events_ << ' ' << crossings_
-            << ' ' << lastCrossing_ << ' ' << meanInterval_ << ' ' << recent_.size()
-            << '\n';
-        for (const double t : recent_)
-        {
-            o   << t << '\n';
-        }
+        o   << t << '\n';
     }
-    std::rename(tmp.c_str(), path.c_str());
+    dem::writeFileAtomically(stateDir/"archMonitor", o.str());
 }

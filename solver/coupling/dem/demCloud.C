@@ -1,10 +1,15 @@
 #include "demCloud.H"
 #include "restartFiles.H"
+#include "caseRecord.H"
+#include "OStringStream.H"
 #include "wallPolyPatch.H"
 #include "Time.H"
 #include "OSspecific.H"
 #include "boundBox.H"
+#include "unitConversion.H"
+#include "findCellNear.H"
 #include "dem/errors.hpp"
+#include "dem/atomic_file.hpp"
 #include "dem/walls/wall_vtp.hpp"
 #include "dem/walls/mesh_wall.hpp"
 
@@ -12,9 +17,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <functional>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 
 namespace Foam
 {
@@ -76,6 +83,20 @@ namespace
                 << "DEM stopped (" << what << "): " << e.what() << Foam::nl
                 << where.c_str() << Foam::exit(Foam::FatalError);
         }
+        catch (const std::exception& e)
+        {
+            // anything else libDEM (or the C++ library: std::bad_alloc)
+            // throws: never an unhandled exception that loses the log
+            if (atStart)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "In " << dict.name() << " (" << what << "): " << e.what()
+                    << Foam::exit(Foam::FatalIOError);
+            }
+            FatalErrorInFunction
+                << "DEM stopped (" << what << "): " << e.what()
+                << Foam::exit(Foam::FatalError);
+        }
     }
 }
 
@@ -84,6 +105,16 @@ void Foam::wetDEM::demCloud::addMeshWalls()
 {
     for (const polyPatch& pp : mesh_.boundaryMesh())
     {
+        if
+        (
+            !isA<wallPolyPatch>(pp) && !setup_.outletPatches.found(pp.name())
+         && !polyPatch::constraintType(pp.type()) && pp.size()
+        )
+        {
+            Info<< "    patch " << pp.name() << " (type " << pp.type() << ") is"
+                << " neither a wall nor an outlet: a particle that reaches it"
+                << " leaves the mesh and stops the run" << nl;
+        }
         if (!isA<wallPolyPatch>(pp) || setup_.outletPatches.found(pp.name()))
         {
             continue;
@@ -122,10 +153,13 @@ void Foam::wetDEM::demCloud::addMeshWalls()
         {
             continue;
         }
-        system_.walls().addTriangleMesh
-        (
-            pts, tris, system_.materials().find(material), pp.name()
-        );
+        guarded(dict_, ("walls/patches: mesh patch " + pp.name()).c_str(), [&]
+        {
+            system_.walls().addTriangleMesh
+            (
+                pts, tris, system_.materials().find(material), pp.name()
+            );
+        });
         Info<< "    wall patch " << pp.name() << ": " << tris.size()/3
             << " triangles, material " << material << nl;
     }
@@ -138,13 +172,16 @@ void Foam::wetDEM::demCloud::addAnalyticWalls()
     for (const demAnalyticWall& a : setup_.analyticWalls)
     {
         const int m = system_.materials().find(a.material);
-        if (a.type == "plane") w.addPlane(a.point, a.axis, m, a.name);
-        else if (a.type == "disc") w.addDisc(a.point, a.axis, a.rInner, a.radius, m, a.name);
-        else if (a.type == "cylinder")
+        guarded(dict_, ("walls/analytic/" + a.name).c_str(), [&]
         {
-            w.addCylinder(a.point, a.axis, a.r0, a.length, a.inner, m, a.name);
-        }
-        else w.addConeFrustum(a.point, a.axis, a.r0, a.r1, a.length, a.inner, m, a.name);
+            if (a.type == "plane") w.addPlane(a.point, a.axis, m, a.name);
+            else if (a.type == "disc") w.addDisc(a.point, a.axis, a.rInner, a.radius, m, a.name);
+            else if (a.type == "cylinder")
+            {
+                w.addCylinder(a.point, a.axis, a.r0, a.length, a.inner, m, a.name);
+            }
+            else w.addConeFrustum(a.point, a.axis, a.r0, a.r1, a.length, a.inner, m, a.name);
+        });
         Info<< "    analytic wall " << a.name << ": " << a.type << ", material "
             << a.material << nl;
     }
@@ -187,6 +224,25 @@ void Foam::wetDEM::demCloud::addStlWalls()
                 << exit(FatalIOError);
         }
         const dem::MeshWall* mw = system_.walls().mesh(w);
+        // an STL in other units (millimetres) lies wholly outside the mesh
+        // and would silently hold nothing
+        boundBox sb;
+        for (const dem::Vec3& v : mw->vertices())
+        {
+            sb.add(point(v.x(), v.y(), v.z()));
+        }
+        boundBox mb(mesh_.bounds());
+        mb.inflate(1e-6);
+        if (!sb.overlaps(mb))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Keyword " << where << " in " << dict_.objectPath()
+                << ": the STL " << path << " lies wholly outside the mesh"
+                << " (its bounds " << sb << " m with scale " << sw.scale
+                << ", the mesh's " << mesh_.bounds() << " m), so it would"
+                << " touch no particle. Is it written in millimetres? Then set"
+                << " scale 0.001" << exit(FatalIOError);
+        }
         Info<< "    stl wall " << sw.name << ": " << path << ", "
             << label(mw->triangleCount()) << " triangles ("
             << label(mw->weldedVertices()) << " vertices welded, "
@@ -216,6 +272,7 @@ void Foam::wetDEM::demCloud::addOutlets()
         const polyPatch& pp = mesh_.boundaryMesh()[patchi];
         vector n(sum(pp.faceAreas()));
         n /= mag(n) + VSMALL;
+        checkPlanarOutlet(pp, n);
         // the removal region: a box from the patch outwards, 20 diameters
         // deep, so that a particle whose centre crosses the patch leaves
         boundBox bb(pp.localPoints(), false);
@@ -240,6 +297,41 @@ void Foam::wetDEM::demCloud::addOutlets()
             name
         );
         Info<< "    outlet " << name << ": removal box " << blo << " " << bhi << nl;
+    }
+}
+
+
+void Foam::wetDEM::demCloud::checkPlanarOutlet
+(
+    const polyPatch& pp,
+    const vector& n
+) const
+{
+    // an outlet removes the particles that cross its plane (a box from the
+    // patch outwards): a curved or folded patch has no such plane, and the
+    // box of its bounds would cover the domain
+    scalar maxAngle = 0, maxOffset = 0;
+    const point c(gAverage(pp.faceCentres()));
+    for (const vector& a : pp.faceAreas())
+    {
+        const scalar cosA = (a & n)/(mag(a) + VSMALL);
+        maxAngle = max(maxAngle, radToDeg(std::acos(min(max(cosA, -1.0), 1.0))));
+    }
+    for (const point& x : pp.localPoints())
+    {
+        maxOffset = max(maxOffset, mag((x - c) & n));
+    }
+    const boundBox bb(pp.localPoints(), false);
+    if (maxAngle > 1 || maxOffset > 1e-3*mag(bb.span()))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Outlet patch " << pp.name() << " (keyword outlets in "
+            << dict_.objectPath() << ") is not planar: its face normals lie up"
+            << " to " << maxAngle << " deg from their mean and its points up to "
+            << maxOffset << " m off its plane. An outlet removes the particles"
+            << " that cross a plane; name a planar patch (for example the"
+            << " outflow face of a hole), or split this one into planar patches"
+            << exit(FatalIOError);
     }
 }
 
@@ -330,6 +422,133 @@ void Foam::wetDEM::demCloud::checkInjectionRegions() const
                 << ") lies (partly) outside the mesh (bounds " << mb << ")"
                 << exit(FatalIOError);
         }
+    }
+}
+
+
+void Foam::wetDEM::demCloud::checkInserted
+(
+    const demInjection& inj,
+    label from
+) const
+{
+    const dem::Particles& P = system_.particles();
+    label outside = 0;
+    point first;
+    for (label i = from; i < label(P.size()); ++i)
+    {
+        const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
+        if (mesh_.findCell(x) < 0)
+        {
+            if (outside++ == 0)
+            {
+                first = x;
+            }
+        }
+    }
+    if (outside)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Injection " << inj.name << " in " << dict_.objectPath()
+            << " placed " << outside << " of " << label(P.size()) - from
+            << " particles outside the mesh (the first at " << first << " m):"
+            << " its region lies within the mesh's bounds but reaches beyond"
+            << " the domain (the mesh's cells are where particles may be)."
+            << " Shrink or move the region so that it lies inside the mesh"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::wetDEM::demCloud::checkMemory() const
+{
+    // a lower bound of libDEM's memory per particle: the dry beds of
+    // libDEM/bench/bench_memory.cpp and bench_hopper peaked at 1.4-1.6 kB
+    // per particle (particle arrays, neighbour list with histories, cell
+    // grid); wet laws keep longer histories
+    const scalar bytesPerParticle = 1000;
+    scalar count = 0;
+    for (const demInjection& in : setup_.injections)
+    {
+        count += in.spec.count;
+    }
+    const scalar need = count*bytesPerParticle;
+    // MemAvailable of Linux's /proc/meminfo [kB]; elsewhere no check
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key;
+    scalar kB = -1;
+    while (meminfo >> key)
+    {
+        if (key == "MemAvailable:")
+        {
+            meminfo >> kB;
+            break;
+        }
+        meminfo.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    }
+    if (kB > 0 && need > 1024*kB)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "The injections of " << dict_.objectPath() << " insert "
+            << label(count) << " particles, which need at least "
+            << need/1e9 << " GB (" << bytesPerParticle << " bytes per particle,"
+            << " a lower bound: libDEM's dry beds measure 1.4-1.6 kB), and this"
+            << " machine has " << 1024*kB/1e9 << " GB available. Insert fewer"
+            << " (or coarser) particles, or run on a larger machine"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::wetDEM::demCloud::checkPourBatches() const
+{
+    // a pour places rate x interval particles at a time (libDEM's default
+    // interval: 100 DEM steps) and they fall out of the region before the
+    // next batch: the batch, not the count, must fit
+    for (const demInjection& in : setup_.injections)
+    {
+        if (in.pack)
+        {
+            continue;
+        }
+        const dem::InsertionSpec& sp = in.spec;
+        const scalar interval = sp.interval > 0 ? sp.interval : 100*system_.dt();
+        const scalar batch = std::ceil(sp.rate*interval);
+        const scalar dmean = 0.5*(sp.diameter.smallest() + sp.diameter.largest());
+        const scalar fraction = batch*dem::pi/6*pow3(dmean)/sp.region.volume();
+        if (fraction > 0.55)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Injection " << in.name << " in " << dict_.objectPath()
+                << " pours " << sp.rate << " particles/s in batches of "
+                << label(batch) << " every " << interval << " s (100 DEM"
+                << " steps), which fill " << 100*fraction << " % of its"
+                << " region's volume; a random insertion reaches at most"
+                << " about 55 %. Use a larger region or a lower rate"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::wetDEM::demCloud::checkStepCount() const
+{
+    // a time step that the run can never finish with (a tiny particle, a
+    // very viscous bridge at a tiny minGap): refuse it with the figures
+    const Time& rt = mesh_.time();
+    const scalar steps = (rt.endTime().value() - rt.value())/system_.dt();
+    const scalar perFluidStep = rt.deltaTValue()/system_.dt();
+    if (!(steps < 1e12) || !(perFluidStep < 1e9))
+    {
+        const dem::TimeStepInfo ts = system_.timeStepInfo();
+        FatalIOErrorInFunction(dict_)
+            << "The DEM time step " << system_.dt() << " s (" << ts.fraction
+            << " of the Rayleigh time " << ts.rayleigh << " s) needs "
+            << steps << " steps to endTime " << rt.endTime().value() << " s ("
+            << perFluidStep << " per fluid step): the run would never finish."
+            << " Check the smallest diameter, E, and with liquid bridges the"
+            << " viscosity and minGap (the viscous time m*/c_n bounds the step)"
+            << exit(FatalIOError);
     }
 }
 
@@ -483,28 +702,131 @@ Foam::scalar Foam::wetDEM::demCloud::restartTime() const
 }
 
 
-void Foam::wetDEM::demCloud::restartIfPossible()
+Foam::fileName Foam::wetDEM::demCloud::statePath(const word& timeName) const
 {
-    const fileName state(mesh_.time().timePath()/"dem"/"state.bin");
-    if (mesh_.time().value() > 0 && isFile(state))
+    return mesh_.time().path()/timeName/"dem"/"state.bin";
+}
+
+
+void Foam::wetDEM::demCloud::checkRestart() const
+{
+    const Time& rt = mesh_.time();
+    if (rt.value() <= 0)
     {
-        Info<< "    restarting the DEM from " << state << nl;
-        guarded(dict_, "restart", [&]{ system_.readCheckpoint(state); });
-        lastWrite_ = mesh_.time().value();
-        lastWriteDir_ = mesh_.time().timePath();
-        checkAccounting();
-        // the particle series up to the restart time
-        readPVD(mesh_.time().path()/"VTK"/"particles.pvd", restartTime(), pvd_);
-        Info<< "    restarted: t = " << system_.time() << ", " << system_.particleCount()
-            << " particles in the domain, " << system_.outletLog().size()
-            << " left through outlets, " << inserted() << " inserted" << nl;
+        return;
     }
-    else if (mesh_.time().value() > 0)
+    const fileName state(statePath(rt.timeName()));
+    if (!isFile(state))
+    {
+        // the latest time with a DEM state, and the incomplete ones after it
+        const instantList times(rt.times());
+        word complete;
+        std::string incomplete;
+        for (const instant& t : times)
+        {
+            if (t.value() <= 0)
+            {
+                continue;
+            }
+            if (isFile(statePath(t.name())))
+            {
+                complete = t.name();
+                incomplete.clear();
+            }
+            else
+            {
+                incomplete += (incomplete.empty() ? "" : " ") + t.name();
+            }
+        }
+        FatalErrorInFunction
+            << "Cannot restart from time " << rt.timeName() << ": "
+            << rt.timeName()/"dem"/"state.bin" << " is missing, so this time"
+            << " is incomplete (the run stopped while writing it, a write"
+            << " failed, or the time came from reconstructPar, which does not"
+            << " carry the DEM state). A restart needs both the fluid fields"
+            << " and the DEM state of one time." << nl;
+        if (complete.empty())
+        {
+            FatalError
+                << "No time of this case has a DEM state: start from 0"
+                << " (startFrom startTime; startTime 0; in system/controlDict)";
+        }
+        else
+        {
+            FatalError
+                << "The latest complete time is " << complete << ": delete the"
+                << " incomplete time folder(s) " << incomplete.c_str()
+                << " (startFrom latestTime then takes " << complete << "), or"
+                << " set startFrom startTime; startTime " << complete << ";"
+                << " in system/controlDict";
+        }
+        FatalError << exit(FatalError);
+    }
+
+    // the checkpoint must have been written by this case (caseRecord.H)
+    std::string record;
+    guarded(dict_, "restart", [&]{ record = dem::System::checkpointNote(state); });
+    if (record.empty())
     {
         WarningInFunction
-            << "Starting at t = " << mesh_.time().value() << " without a DEM"
-            << " state (" << state << " missing): particles start afresh" << endl;
+            << state << " was written by an earlier wetDEMFoam that kept no"
+            << " record of its case: the case cannot be checked against it"
+            << endl;
+        return;
     }
+    const DynamicList<caseChange> changes(compareCaseRecord(record, dict_));
+    OStringStream refused;
+    for (const caseChange& c : changes)
+    {
+        if (c.applied)
+        {
+            Info<< "    restart: " << c.keyword.c_str() << " changed from "
+                << c.was.c_str() << " to " << c.now.c_str()
+                << " since the checkpoint; applied from t = " << rt.timeName()
+                << nl;
+        }
+        else
+        {
+            refused
+                << "    " << c.keyword.c_str() << ": " << c.now.c_str()
+                << " in the case, " << c.was.c_str() << " in the checkpoint" << nl;
+        }
+    }
+    if (!refused.str().empty())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Cannot restart from " << state << ": " << dict_.objectPath()
+            << " differs from the case that wrote it in keywords that the"
+            << " particles' state depends on:" << nl << refused.str().c_str()
+            << "A restart continues the run it restarts; these cannot change"
+            << " within a run (the particles carry their material, size,"
+            << " liquid and walls). Restore the values, or start afresh from"
+            << " time 0. A restart applies changes of pairs, timeStep, skin,"
+            << " threads, maxOverlapRatio, output (but tracerLayers), the"
+            << " liquid's force parameters and contactNetwork."
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::wetDEM::demCloud::restartIfPossible()
+{
+    if (mesh_.time().value() <= 0)
+    {
+        return;
+    }
+    // checkRestart() has made sure the state exists and fits the case
+    const fileName state(statePath(mesh_.time().timeName()));
+    Info<< "    restarting the DEM from " << state << nl;
+    guarded(dict_, "restart", [&]{ system_.readCheckpoint(state); });
+    lastWrite_ = mesh_.time().value();
+    lastWriteDir_ = mesh_.time().timePath();
+    checkAccounting();
+    // the particle series up to the restart time
+    readPVD(mesh_.time().path()/"VTK"/"particles.pvd", restartTime(), pvd_);
+    Info<< "    restarted: t = " << system_.time() << ", " << system_.particleCount()
+        << " particles in the domain, " << system_.outletLog().size()
+        << " left through outlets, " << inserted() << " inserted" << nl;
 }
 
 
@@ -513,9 +835,11 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     mesh_(mesh),
     dict_(demPropertiesIO(mesh)),
     setup_(readDemProperties(dict_, g)),
-    system_(setup_.config)
+    system_(setup_.config),
+    record_(caseRecord(dict_))
 {
     reportDemSetup(setup_, Info);
+    checkRestart();
 
     guarded(dict_, "materials", [&]
     {
@@ -536,6 +860,7 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     addOutlets();
     checkPairs();
     checkInjectionRegions();
+    checkMemory();
     guarded(dict_, "injections", [&]
     {
         for (const demInjection& in : setup_.injections)
@@ -543,6 +868,7 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
             const label before = system_.size();
             system_.addInserter(in.spec);
             const label placed = system_.size() - before;
+            checkInserted(in, before);
             const bool packNow =
                 in.pack && in.spec.start <= mesh_.time().value()
              && mesh_.time().value() == 0;
@@ -558,7 +884,12 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
         }
     });
     guarded(dict_, "keywords contactModel and timeStep", [&]{ system_.setup(); });
+    checkPourBatches();
+    checkStepCount();
     restartIfPossible();
+    // the cells of the initial (or restored) particles, for the coupling's
+    // first update
+    locate();
     if (setup_.network.enabled)
     {
         arches_.reset(new archMonitor(mesh, setup_.network, system_, restartTime()));
@@ -736,26 +1067,169 @@ void Foam::wetDEM::demCloud::evolve()
 }
 
 
+std::pair<Foam::label, Foam::scalar> Foam::wetDEM::demCloud::nearestPatch
+(
+    const point& x
+) const
+{
+    label best = -1;
+    scalar d = GREAT;
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        for (const point& c : pp.faceCentres())
+        {
+            if (mag(c - x) < d)
+            {
+                d = mag(c - x);
+                best = pp.index();
+            }
+        }
+    }
+    return {best, d};
+}
+
+
+void Foam::wetDEM::demCloud::locate()
+{
+    const dem::Particles& P = system_.particles();
+    const label N = P.size();
+    // guesses: the cells of the last locate(), index by index while the
+    // arrays keep their order (between sorts and removals), else by id
+    const bool sameOrder = locatedIds_ == P.id;
+    std::unordered_map<dem::GlobalId, label> byId;
+    if (!sameOrder)
+    {
+        byId.reserve(locatedIds_.size());
+        for (std::size_t k = 0; k < locatedIds_.size(); ++k)
+        {
+            byId.emplace(locatedIds_[k], cells_[k]);
+        }
+    }
+    std::vector<label> cells(N, -1);
+    DynamicList<label> lost;
+    for (label i = 0; i < N; ++i)
+    {
+        if (system_.leaving(i))
+        {
+            continue;   // past an outlet: counted as discharged
+        }
+        label guess = -1;
+        if (sameOrder)
+        {
+            guess = cells_[i];
+        }
+        else
+        {
+            const auto it = byId.find(P.id[i]);
+            guess = it == byId.end() ? -1 : it->second;
+        }
+        const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
+        cells[i] = findCellNear(mesh_, x, guess);
+        if (cells[i] < 0)
+        {
+            lost.append(i);
+        }
+    }
+    cells_.swap(cells);
+    locatedIds_ = P.id;
+    if (lost.empty())
+    {
+        return;
+    }
+    OStringStream which;
+    which.precision(6);
+    for (label k = 0; k < min(lost.size(), label(5)); ++k)
+    {
+        const label i = lost[k];
+        const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
+        const std::pair<label, scalar> np = nearestPatch(x);
+        const polyPatch& pp = mesh_.boundaryMesh()[np.first];
+        which
+            << "    particle id " << label(P.id[i]) << " at " << x << " m, velocity ("
+            << P.v[i].x() << " " << P.v[i].y() << " " << P.v[i].z() << ") m/s;"
+            << " the nearest boundary patch is " << pp.name() << " (type "
+            << pp.type() << ", " << np.second << " m away)" << nl;
+    }
+    FatalErrorInFunction
+        << lost.size() << " of " << label(system_.particleCount())
+        << " particles have left the mesh other than through an outlet, at"
+        << " t = " << system_.time() << " s:" << nl << which.str().c_str()
+        << "A particle leaves this way through a boundary patch that is"
+        << " neither a DEM wall (type wall in constant/polyMesh/boundary and"
+        << " a material in walls/patches of " << dict_.objectPath() << ") nor"
+        << " an outlet (outlets), or through a wall that it crossed within one"
+        << " step (a time step too large for its speed)." << nl
+        << stopReport()().c_str() << exit(FatalError);
+}
+
+
 void Foam::wetDEM::demCloud::writeDischarged() const
 {
     // every particle that left through an outlet, rewritten whole at each
     // write time (so a restart needs no trimming), atomically
-    const fileName path
-    (
-        mesh_.time().globalPath()/"postProcessing"/"dem"/"0"/"discharged.dat"
-    );
-    const std::string tmp = path + ".tmp";
+    std::ostringstream os;
+    os.precision(12);
+    os  << "# time [s] | id | diameter [m] | mass [kg] | liquid [m3] | outlet\n";
+    for (const dem::OutletRecord& r : system_.outletLog())
     {
-        std::ofstream os(tmp);
-        os.precision(12);
-        os  << "# time [s] | id | diameter [m] | mass [kg] | liquid [m3] | outlet\n";
-        for (const dem::OutletRecord& r : system_.outletLog())
-        {
-            os  << r.time << ' ' << r.id << ' ' << r.diameter << ' ' << r.mass
-                << ' ' << r.liquid << ' ' << r.outlet << '\n';
-        }
+        os  << r.time << ' ' << r.id << ' ' << r.diameter << ' ' << r.mass
+            << ' ' << r.liquid << ' ' << r.outlet << '\n';
     }
-    std::rename(tmp.c_str(), path.c_str());
+    dem::writeFileAtomically
+    (
+        mesh_.time().globalPath()/"postProcessing"/"dem"/"0"/"discharged.dat",
+        os.str()
+    );
+}
+
+
+Foam::label Foam::wetDEM::demCloud::writeIndex() const
+{
+    // the index of this write time, counted in write intervals (not in
+    // fluid steps: with a fluid step that does not divide the write
+    // interval, a count in steps skipped nearly every frame), so that a
+    // restart continues the count
+    const Time& rt = mesh_.time();
+    const word control(rt.controlDict().get<word>("writeControl"));
+    const scalar interval = rt.controlDict().get<scalar>("writeInterval");
+    if (control == "timeStep")
+    {
+        return std::lround(rt.timeIndex()/interval);
+    }
+    if (control == "runTime" || control == "adjustableRunTime" || control == "adjustable")
+    {
+        return std::lround(rt.value()/interval);
+    }
+    // clockTime, cpuTime: the write times of this run
+    return writesThisRun_++;
+}
+
+
+void Foam::wetDEM::demCloud::writeStatisticsRow(const dem::Diagnostics& d)
+{
+    *stats_
+        << system_.time() << ' ' << label(system_.particleCount()) << ' '
+        << inserted() << ' ' << dischargedMass(system_.time()) << ' '
+        << massFlowRate() << ' '
+        << d.kineticTranslational + d.kineticRotational << ' '
+        << label(d.contacts) << ' ' << label(d.wallContacts) << ' '
+        << d.maxOverlapRatio << ' ' << d.coordination;
+    if (setup_.config.model.adhesion == "liquidBridge")
+    {
+        const dem::WetDiagnostics w = system_.wetDiagnostics();
+        *stats_
+            << ' ' << label(w.bridges) << ' ' << label(w.wallBridges) << ' '
+            << w.liquid.film << ' ' << w.liquid.bridge << ' ' << w.liquid.left
+            << ' ' << label(w.largestCluster) << ' ' << label(w.clusters)
+            << ' ' << w.medianBridgeToWeight << ' ' << w.p90BridgeToWeight
+            << ' ' << w.maxBridgeToWeight;
+    }
+    else
+    {
+        *stats_ << " 0 0 0 0 0 0 0 0 0 0";
+    }
+    *stats_ << endl;
+    checkAppended(*stats_);
 }
 
 
@@ -768,15 +1242,13 @@ void Foam::wetDEM::demCloud::write()
     }
     const dem::Diagnostics d = system_.diagnostics();
     checkLiquid();
-    if (Pstream::master())
+    if (!Pstream::master())
     {
-        // the index of this write time, counted in write intervals (not in
-        // fluid steps: with a fluid step that does not divide the write
-        // interval, a count in steps skipped nearly every frame)
-        const label k = std::lround
-        (
-            rt.value()/rt.controlDict().get<scalar>("writeInterval")
-        );
+        return;
+    }
+    const label k = writeIndex();
+    try
+    {
         if (setup_.particleWriteEvery == 1 || k % setup_.particleWriteEvery == 0)
         {
             const fileName name("particles_" + rt.timeName() + ".vtp");
@@ -790,30 +1262,30 @@ void Foam::wetDEM::demCloud::write()
         {
             arches_->write(system_, rt.timePath()/"dem");
         }
-        system_.writeCheckpoint(rt.timePath()/"dem"/"state.bin");
-        lastWrite_ = rt.value();
-        lastWriteDir_ = rt.timePath();
-        *stats_
-            << system_.time() << ' ' << label(system_.particleCount()) << ' '
-            << inserted() << ' ' << dischargedMass(system_.time()) << ' '
-            << massFlowRate() << ' '
-            << d.kineticTranslational + d.kineticRotational << ' '
-            << label(d.contacts) << ' ' << label(d.wallContacts) << ' '
-            << d.maxOverlapRatio << ' ' << d.coordination;
-        if (setup_.config.model.adhesion == "liquidBridge")
+        writeStatisticsRow(d);
+        // the DEM state last: a time is complete (restartable) once its
+        // state.bin exists, and only then
+        system_.writeCheckpoint(statePath(rt.timeName()), record_);
+    }
+    catch (const std::exception& e)
+    {
+        OStringStream last;
+        if (lastWrite_ >= 0)
         {
-            const dem::WetDiagnostics w = system_.wetDiagnostics();
-            *stats_
-                << ' ' << label(w.bridges) << ' ' << label(w.wallBridges) << ' '
-                << w.liquid.film << ' ' << w.liquid.bridge << ' ' << w.liquid.left
-                << ' ' << label(w.largestCluster) << ' ' << label(w.clusters)
-                << ' ' << w.medianBridgeToWeight << ' ' << w.p90BridgeToWeight
-                << ' ' << w.maxBridgeToWeight;
+            last<< "The last complete time is " << lastWrite_ << " ("
+                << lastWriteDir_ << "): free space (or raise the file-size"
+                << " limit) and restart from it; time " << rt.timeName()
+                << " has no DEM state and a restart refuses it.";
         }
         else
         {
-            *stats_ << " 0 0 0 0 0 0 0 0 0 0";
+            last<< "No time is complete yet: free space (or raise the"
+                << " file-size limit) and run again from the start.";
         }
-        *stats_ << endl;
+        FatalErrorInFunction
+            << "Writing the DEM output of time " << rt.timeName() << " failed: "
+            << e.what() << nl << last.str().c_str() << exit(FatalError);
     }
+    lastWrite_ = rt.value();
+    lastWriteDir_ = rt.timePath();
 }

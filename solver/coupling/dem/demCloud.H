@@ -33,6 +33,8 @@ SourceFiles
 #include "restartFiles.H"
 #include "dem/system.hpp"
 
+#include <vector>
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -49,6 +51,8 @@ class demCloud
     const IOdictionary dict_;
     demSetup setup_;
     dem::System system_;
+    //- What the checkpoints record of this case (caseRecord.H)
+    const std::string record_;
     std::unique_ptr<OFstream> stats_;
     //- Gates: wall index, opening time, open yet
     struct gateState { int wall; scalar openAt; bool open; };
@@ -60,6 +64,10 @@ class demCloud
 
     //- The .pvd series: (time, file relative to VTK/)
     pvdSeries pvd_;
+
+    //- At the last locate(): each particle's id and cell, index by index
+    std::vector<dem::GlobalId> locatedIds_;
+    std::vector<label> cells_;
 
     //- DEM steps per fluid step at the last evolve
     label subSteps_ = 0;
@@ -76,15 +84,40 @@ class demCloud
     void addAnalyticWalls();
     void addStlWalls();
     void addOutlets();
+    //- Stop unless outlet patch pp (mean normal n) is planar
+    void checkPlanarOutlet(const polyPatch& pp, const vector& n) const;
     void addGates();
     void checkPairs() const;
     void checkInjectionRegions() const;
+    //- Stop when the injections need more memory than the machine has
+    void checkMemory() const;
+    //- Stop when a pour's batch does not fit its region
+    void checkPourBatches() const;
+    //- Stop when the DEM time step could never reach endTime
+    void checkStepCount() const;
+    //- Stop when injection inj has placed particles outside the mesh
+    //  (those from index `from` on)
+    void checkInserted(const demInjection& inj, label from) const;
+    //- The boundary patch nearest to x and its distance
+    std::pair<label, scalar> nearestPatch(const point& x) const;
     void checkAccounting() const;
     void checkLiquid() const;
     label inserted() const;
+    //- The DEM state of a time (<time>/dem/state.bin)
+    fileName statePath(const word& timeName) const;
+    //- On restart: the start time's DEM state exists and was written by
+    //  this case (caseRecord.H); stops naming what is wrong otherwise
+    void checkRestart() const;
+    //- On restart: the state of the start time restored
     void restartIfPossible();
     void tagTracerLayers();
     void writeDischarged() const;
+    //- A row of demStatistics.dat (dem::WriteError if it cannot be written)
+    void writeStatisticsRow(const dem::Diagnostics& d);
+    //- The index of this write time, for particleWriteEvery
+    label writeIndex() const;
+    //- Write times of this run (for writeControl clockTime, cpuTime)
+    mutable label writesThisRun_ = 0;
     //- On restart: the time up to which the output files are kept (the
     //  restart time and half a fluid step, for its rounding)
     scalar restartTime() const;
@@ -100,6 +133,14 @@ public:
 
     //- Advance the DEM to the mesh's current time
     void evolve();
+
+    //- Find every particle's cell (after evolve); stops the run, naming
+    //  them, when particles have left the mesh other than through an outlet
+    void locate();
+
+    //- The cell of particle i (its current index) at the last locate();
+    //  -1 for a particle leaving through an outlet
+    label cell(label i) const { return cells_[i]; }
 
     //- Write particles, restart state and statistics at write times
     void write();

@@ -3,6 +3,8 @@
 #include "wordRe.H"
 #include "dem/bridge/liquid.hpp"
 
+#include <cmath>
+
 namespace
 {
     using namespace Foam;
@@ -60,11 +62,11 @@ namespace
         if (type == "cone")
         {
             checkKeywords(dict, {"type", "base", "axis", "r0", "r1", "length"});
+            const scalar r0 = getInRange(dict, "r0", 0, GREAT);
+            const scalar r1 = getInRange(dict, "r1", r0 > 0 ? 0 : SMALL, GREAT);
             return dem::Region::cone
             (
-                toVec3(getVector(dict, "base")), getUnit(dict, "axis"),
-                getInRange(dict, "r0", 0, GREAT),
-                getInRange(dict, "r1", 0, GREAT),
+                toVec3(getVector(dict, "base")), getUnit(dict, "axis"), r0, r1,
                 getInRange(dict, "length", SMALL, GREAT)
             );
         }
@@ -78,16 +80,18 @@ namespace
     dem::SizeDistribution readDiameter(const dictionary& dict)
     {
         const word kind(dict.get<word>("distribution"));
-        const scalar big = 1;  // 1 m: larger particles are surely an input slip
+        // 1 um to 1 m: beyond either the particle is surely an input slip (a
+        // diameter of 1e-300 gave a zero mass and a floating-point trap)
+        const scalar small = 1e-6, big = 1;
         if (kind == "constant")
         {
             checkKeywords(dict, {"distribution", "d"});
-            return dem::SizeDistribution::constant(getInRange(dict, "d", VSMALL, big));
+            return dem::SizeDistribution::constant(getInRange(dict, "d", small, big));
         }
         if (kind == "uniform")
         {
             checkKeywords(dict, {"distribution", "dmin", "dmax"});
-            const scalar lo = getInRange(dict, "dmin", VSMALL, big);
+            const scalar lo = getInRange(dict, "dmin", small, big);
             return dem::SizeDistribution::uniform(lo, getInRange(dict, "dmax", lo, big));
         }
         if (kind == "normal" || kind == "logNormal")
@@ -99,14 +103,19 @@ namespace
                 ln ? wordList({"distribution", "mu", "sigma", "dmin", "dmax"})
                    : wordList({"distribution", "mean", "sd", "dmin", "dmax"})
             );
-            const scalar lo = getInRange(dict, "dmin", VSMALL, big);
+            const scalar lo = getInRange(dict, "dmin", small, big);
             const scalar hi = getInRange(dict, "dmax", lo, big);
             if (ln)
             {
-                return dem::SizeDistribution::logNormal
+                // the median exp(mu) within 3 sigma of [dmin, dmax], so that a
+                // share of the distribution lies inside the truncation (else
+                // every sample was clamped to dmin or dmax)
+                const scalar sigma = getInRange(dict, "sigma", 0, 10);
+                const scalar mu = getInRange
                 (
-                    dict.get<scalar>("mu"), getInRange(dict, "sigma", 0, 10), lo, hi
+                    dict, "mu", std::log(lo) - 3*sigma, std::log(hi) + 3*sigma
                 );
+                return dem::SizeDistribution::logNormal(mu, sigma, lo, hi);
             }
             return dem::SizeDistribution::normal
             (
@@ -126,12 +135,26 @@ namespace
             }
             for (const scalar x : d)
             {
-                if (x <= 0 || x > big)
+                if (!(x >= small && x <= big))
                 {
                     FatalIOErrorInFunction(dict)
                         << "Diameter " << x << " in " << dict.name()
-                        << " is out of range (0, 1] m" << exit(FatalIOError);
+                        << " (values) is out of range: allowed is [" << small
+                        << ", " << big << "] m" << exit(FatalIOError);
                 }
+            }
+            scalar total = 0, smallest = 0;
+            for (const scalar x : f)
+            {
+                total += x;
+                smallest = Foam::min(smallest, x);
+            }
+            if (smallest < 0 || !(total > 0))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Keyword fractions = " << f << " in " << dict.name()
+                    << ": the number fractions must be >= 0 with a positive"
+                    << " sum" << exit(FatalIOError);
             }
             return dem::SizeDistribution::discrete
             (
@@ -239,6 +262,32 @@ Foam::scalar Foam::wetDEM::getInRange
 }
 
 
+Foam::label Foam::wetDEM::getLabelInRange
+(
+    const dictionary& dict,
+    const word& key,
+    label lo,
+    label hi,
+    const label* deflt
+)
+{
+    if (deflt && !dict.found(key))
+    {
+        return *deflt;
+    }
+    const scalar dlo = lo;
+    const scalar v = getInRange(dict, key, lo, hi, deflt ? &dlo : nullptr);
+    if (v != std::round(v))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword " << key << " = " << v << " in " << dict.name()
+            << " must be a whole number in [" << lo << ", " << hi << "]"
+            << exit(FatalIOError);
+    }
+    return label(v);
+}
+
+
 Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
 (
     const dictionary& dict,
@@ -280,9 +329,10 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
     }
     {
         const scalar zero = 0, half = 0.5;
+        const label none = 0;
         cfg.skin = getInRange(dict, "skin", 0, 1, &zero);
         cfg.maxOverlapRatio = getInRange(dict, "maxOverlapRatio", 1e-3, 1, &half);
-        cfg.threads = label(getInRange(dict, "threads", 0, 1024, &zero));
+        cfg.threads = getLabelInRange(dict, "threads", 0, 1024, &none);
     }
 
     // --- materials
@@ -304,7 +354,8 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         mat.youngsModulus = mat.rigid
             ? getInRange(m, "E", 0, GREAT, &zero)
             : getInRange(m, "E", 1, 1e13);
-        mat.poissonRatio = getInRange(m, "nu", -0.99, 0.4999);
+        // libDEM's range, [0, 0.5) (MaterialTable::add)
+        mat.poissonRatio = getInRange(m, "nu", 0, 0.4999);
         mat.density = getInRange(m, "rho", 1e-3, 1e5);
         const scalar noAngle = -1;
         const scalar angle = getInRange(m, "contactAngle", 0, 89, &noAngle);
@@ -313,7 +364,16 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         (
             angle < 0 ? -1.0 : angle*dem::pi/180
         );
-        s.materials.add(mat);
+        try
+        {
+            s.materials.add(mat);
+        }
+        catch (const std::exception& ex)
+        {
+            FatalIOErrorInFunction(m)
+                << "Material " << e.keyword() << " in " << m.name() << ": "
+                << ex.what() << exit(FatalIOError);
+        }
     }
     if (s.materials.size() == 0)
     {
@@ -412,6 +472,14 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
                     aw.radius = getInRange(ad, "radius", SMALL, GREAT);
                     const scalar zero = 0;
                     aw.rInner = getInRange(ad, "rInner", 0, aw.radius, &zero);
+                    if (aw.rInner >= aw.radius)
+                    {
+                        // libDEM: 0 <= rInner < radius (an annulus of no width)
+                        FatalIOErrorInFunction(ad)
+                            << "Keyword rInner = " << aw.rInner << " in " << ad.name()
+                            << " is out of range: allowed is [0, radius = "
+                            << aw.radius << ")" << exit(FatalIOError);
+                    }
                 }
                 else if (aw.type == "cylinder" || aw.type == "cone")
                 {
@@ -426,8 +494,9 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
                     aw.point = toVec3(getVector(ad, "base"));
                     aw.axis = getUnit(ad, "axis");
                     aw.length = getInRange(ad, "length", SMALL, GREAT);
-                    aw.r0 = getInRange(ad, cyl ? "radius" : "r0", 0, GREAT);
-                    aw.r1 = cyl ? aw.r0 : getInRange(ad, "r1", 0, GREAT);
+                    // libDEM: a cylinder's radius > 0, a cone's r0 + r1 > 0
+                    aw.r0 = getInRange(ad, cyl ? "radius" : "r0", cyl ? SMALL : 0, GREAT);
+                    aw.r1 = cyl ? aw.r0 : getInRange(ad, "r1", aw.r0 > 0 ? 0 : SMALL, GREAT);
                     aw.inner = ad.getOrDefault<bool>("inner", true);
                 }
                 else
@@ -477,7 +546,7 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
             sp.name = e.keyword();
             sp.material = materialIndex(d, d.get<word>("material"));
             sp.diameter = readDiameter(d.subDict("diameter"));
-            sp.count = label(getInRange(d, "count", 1, 1e9));
+            sp.count = getLabelInRange(d, "count", 1, 1000000000);
             sp.region = readRegion(d.subDict("region"));
             const word mode(d.getOrDefault<word>("mode", "pack"));
             if (mode != "pack" && mode != "pour")
@@ -495,15 +564,24 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
             sp.tag = d.getOrDefault<label>("tag", 0);
             sp.seed = d.getOrDefault<label>("seed", 12345);
             // random trial positions per particle before the region counts as full
-            const scalar attempts = sp.maxAttempts;
-            sp.maxAttempts = int(getInRange(d, "maxAttempts", 1, 1e7, &attempts));
+            const label attempts = sp.maxAttempts;
+            sp.maxAttempts = getLabelInRange(d, "maxAttempts", 1, 10000000, &attempts);
+            if (s.materials[sp.material].rigid)
+            {
+                FatalIOErrorInFunction(d)
+                    << "Injection " << in.name << " in " << d.name() << ": material "
+                    << d.get<word>("material") << " is rigid (a wall material):"
+                    << " particles need a material with E, nu and rho"
+                    << exit(FatalIOError);
+            }
 
             // more particles than fit: random close packing is 0.64 of the
-            // region's volume; a random insertion reaches about 0.3-0.55
+            // region's volume; a random insertion reaches about 0.3-0.55 (a
+            // pour places a batch at a time, checked by demCloud)
             const scalar dmean = 0.5*(sp.diameter.smallest() + sp.diameter.largest());
             const scalar solid = sp.count*dem::pi/6*pow3(dmean);
             const scalar fraction = solid/sp.region.volume();
-            if (fraction > 0.55)
+            if (in.pack && fraction > 0.55)
             {
                 FatalIOErrorInFunction(d)
                     << "Injection " << in.name << " in " << d.name() << ": "
@@ -553,11 +631,12 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         );
         const scalar w = 0.1, one = 1;
         s.massFlowWindow = getInRange(o, "massFlowWindow", SMALL, GREAT, &w);
+        const label every = 1, none = 0;
         s.particleWriteEvery =
-            label(getInRange(o, "particleWriteEvery", 1, 1e9, &one));
+            getLabelInRange(o, "particleWriteEvery", 1, 1000000000, &every);
         const scalar zero = 0;
         s.stallWindow = getInRange(o, "stallWindow", 0, GREAT, &zero);
-        s.tracerLayers = label(getInRange(o, "tracerLayers", 0, 20, &zero));
+        s.tracerLayers = getLabelInRange(o, "tracerLayers", 0, 20, &none);
     }
 
     if (dict.found("contactNetwork"))
@@ -579,11 +658,12 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         n.discCentre = toVec3(getVector(d, "centre"));
         n.discNormal = getUnit(d, "normal");
         n.discRadius = getInRange(d, "radius", SMALL, GREAT);
-        const scalar f = 10, w = 0.05, m = 10, e = 200;
+        const scalar f = 10, w = 0.05;
+        const label m = 10, e = 200;
         n.archFactor = getInRange(c, "archFactor", 1, 1e6, &f);
         n.rateWindow = getInRange(c, "rateWindow", SMALL, GREAT, &w);
-        n.minCrossings = label(getInRange(c, "minCrossings", 2, 1e9, &m));
-        n.maxEvents = label(getInRange(c, "maxEvents", 0, 1e9, &e));
+        n.minCrossings = getLabelInRange(c, "minCrossings", 2, 1000000000, &m);
+        n.maxEvents = getLabelInRange(c, "maxEvents", 0, 1000000000, &e);
     }
 
     readLiquid(dict, s);

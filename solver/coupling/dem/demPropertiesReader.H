@@ -160,6 +160,17 @@ scalar getInRange
     const scalar* deflt = nullptr
 );
 
+//- A whole number with a range check [lo, hi] (50.7 is refused, not
+//  truncated)
+label getLabelInRange
+(
+    const dictionary& dict,
+    const word& key,
+    label lo,
+    label hi,
+    const label* deflt = nullptr
+);
+
 //- Read demProperties into libDEM's config; gravity from constant/g
 demSetup readDemProperties(const dictionary& dict, const vector& g);
 

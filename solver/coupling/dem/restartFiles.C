@@ -1,26 +1,24 @@
 #include "restartFiles.H"
+#include "dem/atomic_file.hpp"
+#include "dem/errors.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 
 void Foam::wetDEM::writePVD(const fileName& path, const pvdSeries& series)
 {
-    const std::string tmp = path + ".tmp";
+    std::ostringstream o;
+    o.precision(12);
+    o   << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\""
+        << " version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+    for (const auto& e : series)
     {
-        std::ofstream o(tmp);
-        o.precision(12);
-        o   << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\""
-            << " version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
-        for (const auto& e : series)
-        {
-            o   << "    <DataSet timestep=\"" << e.first << "\" group=\"\""
-                << " part=\"0\" file=\"" << e.second.c_str() << "\"/>\n";
-        }
-        o   << "  </Collection>\n</VTKFile>\n";
+        o   << "    <DataSet timestep=\"" << e.first << "\" group=\"\""
+            << " part=\"0\" file=\"" << e.second.c_str() << "\"/>\n";
     }
-    std::rename(tmp.c_str(), path.c_str());
+    o   << "  </Collection>\n</VTKFile>\n";
+    dem::writeFileAtomically(path, o.str());
 }
 
 
@@ -93,8 +91,20 @@ std::string Foam::wetDEM::trimRowsAfter
         }
     }
     in.close();
-    const std::string tmp = path + ".tmp";
-    std::ofstream(tmp) << kept.str();
-    std::rename(tmp.c_str(), path.c_str());
+    dem::writeFileAtomically(path, kept.str());
     return last;
+}
+
+
+void Foam::wetDEM::checkAppended(OFstream& os)
+{
+    os.flush();
+    if (!os.good() || !os.stdStream().good())
+    {
+        throw dem::WriteError
+        (
+            "appending to '" + os.name() + "' failed (disk full or a file-size"
+            " limit?): its last row is incomplete"
+        );
+    }
 }

@@ -9,8 +9,9 @@ Description
     current write interval and over the whole run:
 
         DEM     the DEM sub-steps of one fluid step (demCloud::evolve)
-        locate  each particle's cell (incremental) and, for the divided
-                kernel, the cells of its sub-points
+        locate  each particle's cell (incremental, demCloud::locate, which
+                also stops a run whose particles left the mesh) and, for the
+                divided kernel, the cells of its sub-points
         eps     the fluid fraction from the particles (accumulation,
                 smoothing, floor)
         drag    the drag coefficients at the particles and the exchange

@@ -217,27 +217,6 @@ Type Foam::wetDEM::particleCoupling::sampler<Type>::operator()(label i) const
 }
 
 
-Foam::label Foam::wetDEM::particleCoupling::locate(const point& x, label guess)
-{
-    if (guess >= 0)
-    {
-        if (mesh_.pointInCell(x, guess, polyMesh::FACE_PLANES))
-        {
-            return guess;
-        }
-        for (const label nb : mesh_.cellCells()[guess])
-        {
-            if (mesh_.pointInCell(x, nb, polyMesh::FACE_PLANES))
-            {
-                return nb;
-            }
-        }
-    }
-    ++fullSearches_;
-    return mesh_.findCell(x);
-}
-
-
 Foam::scalar Foam::wetDEM::particleCoupling::insideDistance
 (
     const point& x,
@@ -315,19 +294,15 @@ void Foam::wetDEM::particleCoupling::update
     // --- locate, and the kernel weights of each particle
     {
     costSplit::scope timer(cost_, costSplit::locate);
-    std::unordered_map<dem::GlobalId, label> cellOf;
-    cellOf.reserve(N);
     start_.assign(N + 1, 0);
     cells_.clear();
     weights_.clear();
     for (label i = 0; i < N; ++i)
     {
-        const auto it = cellOf_.find(P.id[i]);
         const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
-        // a particle past an outlet (leaving) no longer belongs to the flow
-        const label c = cloud_.system().leaving(i)
-            ? -1 : locate(x, it == cellOf_.end() ? -1 : it->second);
-        cellOf[P.id[i]] = c;
+        // the cloud has located every particle (a particle past an outlet,
+        // leaving, no longer belongs to the flow: -1)
+        const label c = cloud_.cell(i);
         if (c >= 0)
         {
             if (kernel_ == kernelType::divided)
@@ -345,7 +320,7 @@ void Foam::wetDEM::particleCoupling::update
                 for (const dem::Vec3& s : stencil_)
                 {
                     const dem::Vec3 y = P.x[i] + P.radius[i]*s;
-                    const label cs = locate(point(y.x(), y.y(), y.z()), c);
+                    const label cs = findCellNear(mesh_, point(y.x(), y.y(), y.z()), c);
                     cells_.push_back(cs >= 0 ? cs : c);  // outside: own cell
                     weights_.push_back(w);
                 }
@@ -358,7 +333,6 @@ void Foam::wetDEM::particleCoupling::update
         }
         start_[i + 1] = cells_.size();
     }
-    cellOf_.swap(cellOf);
     if (cellPoint())
     {
         // the tet of the particle's own cell that holds its centre: the
@@ -370,7 +344,7 @@ void Foam::wetDEM::particleCoupling::update
         const scalar tol = cellPointWeight::tol;
         for (label i = 0; i < N; ++i)
         {
-            const label c = cellOf_[P.id[i]];
+            const label c = cloud_.cell(i);
             if (c < 0) continue;
             const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
             tetWeight& t = tet_[i];

@@ -8,9 +8,8 @@ Description
     Unresolved (volume-averaged) two-way coupling between the water and the
     DEM particles of a demCloud, once per fluid step:
 
-    1. update(), after the DEM has advanced: locate each particle's cell
-       (incrementally from its last cell; a full search only for new
-       particles or after a jump), the fluid fraction eps from the particles
+    1. update(), after the DEM has advanced and the cloud has located each
+       particle's cell (demCloud::locate), the fluid fraction eps from the particles
        with the chosen kernel, the drag coefficient beta_i of each particle
        from the fluid at its old velocity, and the exchange fields
            K = sum_i beta_i w_ic / V_c,  K Us = sum_i beta_i u_i w_ic / V_c
@@ -104,6 +103,7 @@ Usage
 
 #include "volFields.H"
 #include "demCloud.H"
+#include "findCellNear.H"
 #include "dragLaws.H"
 #include "costSplit.H"
 #include "cellPointWeight.H"
@@ -142,8 +142,6 @@ private:
     const bool modelA_;
     const scalar rho_, mu_, epsMin_;
 
-    //- Last known cell of each particle, by global id
-    std::unordered_map<dem::GlobalId, label> cellOf_;
     //- Per particle (current index): weights into cells (flattened)
     std::vector<label> start_, cells_;
     std::vector<scalar> weights_;
@@ -182,7 +180,7 @@ private:
     //- Largest distance of a sub-point from the centre, in radii
     scalar stencilRadius_ = 0;
 
-    label floored_ = 0, flooredTotal_ = 0, fullSearches_ = 0;
+    label floored_ = 0, flooredTotal_ = 0;
 
     //- Explicit-drag stability at the last setParticleForces: the largest
     //  a = deltaT beta_i/m_i (Model B: beta_i/eps_i) and where it is
@@ -199,7 +197,6 @@ private:
     //  and fluid)
     costSplit cost_;
 
-    label locate(const point& x, label guess);
     //- Smallest distance from x to the face planes of cell c (inside > 0)
     scalar insideDistance(const point& x, label c) const;
     //- fluidForce_ from the virtual mass reaction and the drag correction
