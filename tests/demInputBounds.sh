@@ -10,16 +10,10 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/etc/wetDEMFoam.env" || exit 1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$top/tests/dryHopperCase.lib"
 dry="$work/dry"
-cp -r "$top/tutorials/dryHopper" "$dry"
-(
-    cd "$dry" || exit 1
-    rm -rf [1-9]* 0.* VTK postProcessing log.*
-    "$top/bin/tankMesh.py" system/blockMeshDict 0.04 0.14 45 0.0125 0.01 0.005 > /dev/null
-    blockMesh > log.blockMesh 2>&1 || exit 1
-    sed -i 's/count       20000;/count       50;/; s/openAt 0.5;/openAt 0.001;/' constant/demProperties
-    sed -i 's/^endTime .*/endTime 0.002;/; s/^writeInterval .*/writeInterval 0.002;/' system/controlDict
-) || { echo "FAIL preparing the dry case"; exit 1; }
+dryHopperCase "$dry" 50 0.002 0.002 && sed -i 's/openAt 0.5;/openAt 0.001;/' "$dry/constant/demProperties" \
+    || { echo "FAIL preparing the dry case"; exit 1; }
 wet="$work/wet"
 cp -r "$dry" "$wet"
 sed -i 's/adhesion    none;             \/\/ dry/adhesion    liquidBridge;/' "$wet/constant/demProperties"

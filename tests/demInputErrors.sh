@@ -6,16 +6,9 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/etc/wetDEMFoam.env" || exit 1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$top/tests/dryHopperCase.lib"
 base="$work/base"
-cp -r "$top/tutorials/dryHopper" "$base"
-rm -rf "$base"/[1-9]* "$base"/0.* "$base/VTK" "$base/postProcessing" "$base"/log.*
-(
-    cd "$base" || exit 1
-    "$top/bin/tankMesh.py" system/blockMeshDict 0.04 0.14 45 0.0125 0.01 0.005 > /dev/null
-    blockMesh > log.blockMesh 2>&1 || exit 1
-    sed -i 's/count       20000;/count       50;/' constant/demProperties
-    sed -i 's/^endTime .*/endTime 0.6;/' system/controlDict
-) || { echo "FAIL preparing the base case"; exit 1; }
+dryHopperCase "$base" 50 0.6 || { echo "FAIL preparing the base case"; exit 1; }
 
 firstStep='^DEM: t = '
 . "$top/tests/inputCheck.lib"
@@ -58,7 +51,7 @@ check nuNegative "sed -i 's/steel   { E 2.7e6; nu 0.3;/steel   { E 2.7e6; nu -0.
 check countNotWhole "sed -i 's/count       50;/count       50.7;/' $P" 'demProperties' 'count = 50.7' 'must be a whole number'
 check gravityHuge "sed -i 's/^value .*/value           (0 0 -1e250);/' constant/g" 'constant/g' 'allowed are components \|g_i\| <= 1e4'
 check memoryBeyondTheMachine "sed -i 's/count       50;/count       100000000;/; s/distribution constant; d 2e-3;/distribution constant; d 1e-4;/' $P" \
-    'demProperties' '100000000 particles, which need at least 100 GB' 'GB available'
+    'demProperties' '100000000 particles, which need at least 50 GB' 'GB available'
 check rigidParticles "sed -i 's/tank    { E 2.7e6; nu 0.3; rho 7800; }/tank    { E 2.7e6; nu 0.3; rho 7800; rigid yes; }/; s/material    steel;/material    tank;/' $P" \
     'demProperties' 'material tank is rigid'
 check discInnerRadius "sed -i '/^    patches\$/i\\    analytic { ring { type disc; centre (0 0 0.1); normal (0 0 1); radius 0.01; rInner 0.01; material tank; } }' $P" \

@@ -4,13 +4,15 @@
 # says why (it ran to the end with exit 0 and a wrong answer: each processor
 # built the whole scene from its part of the mesh), both DEM-only (dryHopper)
 # and coupled (settlingSphere); a fluid-only case (pipeFlow) still runs in
-# parallel and gives the serial velocity to 1e-12 relative.
+# parallel and gives the serial velocity to 1e-8 relative (the linear
+# solvers' tolerance).
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/etc/wetDEMFoam.env" || exit 1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mpi="mpirun --oversubscribe -np 2"
+. "$top/tests/dryHopperCase.lib"
 fails=0
 decomposeDict() {  # case direction
     cat > "$1/system/decomposeParDict" <<DICT
@@ -36,15 +38,7 @@ refuses() {  # name case
 # DEM-only: dryHopper with 50 particles, split in x and in z
 for dir in "2 1 1" "1 1 2"; do
     c="$work/dryHopper-${dir// /}"
-    cp -r "$top/tutorials/dryHopper" "$c"
-    (
-        cd "$c" || exit 1
-        rm -rf [1-9]* 0.* VTK postProcessing log.*
-        "$top/bin/tankMesh.py" system/blockMeshDict 0.04 0.14 45 0.0125 0.01 0.005 > /dev/null
-        blockMesh > log.blockMesh 2>&1
-        sed -i 's/count       20000;/count       50;/' constant/demProperties
-        sed -i 's/^endTime .*/endTime 0.6;/' system/controlDict
-    ) || { echo "FAIL preparing $c"; exit 1; }
+    dryHopperCase "$c" 50 0.6 || { echo "FAIL preparing $c"; exit 1; }
     decomposeDict "$c" "$dir"
     refuses "dryHopper split ($dir)" "$c"
 done
@@ -65,6 +59,10 @@ cp -r "$top/tutorials/pipeFlow" "$c"
     rm -rf 0 [1-9]* processor*
     cp -r 0.orig 0
     sed -i 's/^endTime .*/endTime 5;/' system/controlDict
+    # every pressure solve to the tolerance (relTol 0): a parallel solver sums
+    # in another order, so serial and parallel agree to the solvers'
+    # tolerance (1e-10 on the normalised residual), not to round-off
+    foamDictionary system/fvSolution -entry solvers/p/relTol -set 0 > /dev/null || exit 1
     blockMesh > log.blockMesh 2>&1 || exit 1
     wetDEMFoam > log.serial 2>&1 || exit 1
     mv 5 serial5
@@ -86,8 +84,8 @@ c = sys.argv[1]
 s = read_internal_field(c + "/serial5/U")
 p = read_internal_field(c + "/5/U")
 err = np.abs(s - p).max() / np.abs(s).max()
-ok = err <= 1e-12
-print("%s pipeFlow fluid-only in parallel: max |U_parallel - U_serial| / max |U| = %.2e at t = 5 s (tolerance 1e-12)"
+ok = err <= 1e-8
+print("%s pipeFlow fluid-only in parallel: max |U_parallel - U_serial| / max |U| = %.2e at t = 5 s (tolerance 1e-8)"
       % ("PASS" if ok else "FAIL", err))
 sys.exit(0 if ok else 1)
 PY

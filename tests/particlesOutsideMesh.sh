@@ -11,16 +11,10 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/etc/wetDEMFoam.env" || exit 1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$top/tests/dryHopperCase.lib"
 base="$work/base"
-cp -r "$top/tutorials/dryHopper" "$base"
-(
-    cd "$base" || exit 1
-    rm -rf [1-9]* 0.* VTK postProcessing log.*
-    "$top/bin/tankMesh.py" system/blockMeshDict 0.04 0.14 45 0.0125 0.01 0.005 > /dev/null
-    blockMesh > log.blockMesh 2>&1 || exit 1
-    sed -i 's/count       20000;/count       50;/; s/openAt 0.5;/openAt 0.1;/' constant/demProperties
-    sed -i 's/^endTime .*/endTime 0.6;/' system/controlDict
-) || { echo "FAIL preparing the base case"; exit 1; }
+dryHopperCase "$base" 50 0.6 && sed -i 's/openAt 0.5;/openAt 0.1;/' "$base/constant/demProperties" \
+    || { echo "FAIL preparing the base case"; exit 1; }
 P=constant/demProperties
 fails=0
 

@@ -12,15 +12,11 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/etc/wetDEMFoam.env" || exit 1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$top/tests/dryHopperCase.lib"
 base="$work/base"
-cp -r "$top/tutorials/dryHopper" "$base"
-(
+dryHopperCase "$base" 200 0.3 0.1 && (
     cd "$base" || exit 1
-    rm -rf [1-9]* 0.* VTK postProcessing log.*
-    "$top/bin/tankMesh.py" system/blockMeshDict 0.04 0.14 45 0.0125 0.01 0.005 > /dev/null
-    blockMesh > log.blockMesh 2>&1 || exit 1
-    sed -i 's/count       20000;/count       200;/; s/openAt 0.5;/openAt 0.15;/' constant/demProperties
-    sed -i 's/^endTime .*/endTime 0.3;/; s/^writeInterval .*/writeInterval 0.1;/' system/controlDict
+    sed -i 's/openAt 0.5;/openAt 0.15;/' constant/demProperties
     wetDEMFoam > log.first 2>&1 || exit 1
     sed -i 's/^endTime .*/endTime 0.4;/' system/controlDict
 ) || { echo "FAIL preparing the base run"; tail "$base"/log.*; exit 1; }

@@ -10,16 +10,11 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/etc/wetDEMFoam.env" || exit 1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$top/tests/dryHopperCase.lib"
 base="$work/base"
-cp -r "$top/tutorials/dryHopper" "$base"
-(
-    cd "$base" || exit 1
-    rm -rf [1-9]* 0.* VTK postProcessing log.*
-    "$top/bin/tankMesh.py" system/blockMeshDict 0.04 0.14 45 0.0125 0.01 0.005 > /dev/null
-    blockMesh > log.blockMesh 2>&1 || exit 1
-    sed -i 's/count       20000;/count       800;/; s/mode        pack;/mode        pour; rate 4000;/; s/openAt 0.5;/openAt 0.3;/' constant/demProperties
-    sed -i 's/^endTime .*/endTime 0.3;/; s/^writeInterval .*/writeInterval 0.05;/' system/controlDict
-) || { echo "FAIL preparing the base case"; exit 1; }
+dryHopperCase "$base" 800 0.3 0.05 \
+    && sed -i 's/mode        pack;/mode        pour; rate 4000;/; s/openAt 0.5;/openAt 0.3;/' "$base/constant/demProperties" \
+    || { echo "FAIL preparing the base case"; exit 1; }
 fails=0
 pass() { echo "PASS $*"; }
 fail() { echo "FAIL $*"; fails=$((fails + 1)); }

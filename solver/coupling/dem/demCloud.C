@@ -462,11 +462,11 @@ void Foam::wetDEM::demCloud::checkInserted
 
 void Foam::wetDEM::demCloud::checkMemory() const
 {
-    // a lower bound of libDEM's memory per particle: the dry beds of
-    // libDEM/bench/bench_memory.cpp and bench_hopper peaked at 1.4-1.6 kB
-    // per particle (particle arrays, neighbour list with histories, cell
-    // grid); wet laws keep longer histories
-    const scalar bytesPerParticle = 1000;
+    // a lower bound of libDEM's memory per particle: a loose dry bed of
+    // libDEM/bench/bench_memory.cpp peaks at 531 B per particle, a settled
+    // one (bench_hopper) at about 1.4 kB (more contacts); wet laws keep
+    // longer histories
+    const scalar bytesPerParticle = 500;
     scalar count = 0;
     for (const demInjection& in : setup_.injections)
     {
@@ -492,7 +492,7 @@ void Foam::wetDEM::demCloud::checkMemory() const
             << "The injections of " << dict_.objectPath() << " insert "
             << label(count) << " particles, which need at least "
             << need/1e9 << " GB (" << bytesPerParticle << " bytes per particle,"
-            << " a lower bound: libDEM's dry beds measure 1.4-1.6 kB), and this"
+            << " a lower bound: a settled dry bed takes about 1.4 kB), and this"
             << " machine has " << 1024*kB/1e9 << " GB available. Insert fewer"
             << " (or coarser) particles, or run on a larger machine"
             << exit(FatalIOError);
@@ -650,28 +650,30 @@ void Foam::wetDEM::demCloud::checkLiquid() const
     {
         return;
     }
-    // every particle got w_v x its volume; the liquid that left is counted
+    // every particle got w_v x its volume (mass basis: w x its mass / rho_l,
+    // with its own material's density); the liquid that left is counted
     const dem::LiquidBalance b = system_.liquidBalance();
     const dem::WetConfig& w = setup_.config.wet;
-    scalar solid = 0;
+    const bool massBasis =
+        w.basis == dem::bridge::WaterContentBasis::MassPerSolidMass;
+    scalar expected = 0;
     const dem::Particles& P = system_.particles();
     for (label i = 0; i < label(P.size()); ++i)
     {
         if (!system_.leaving(i))    // a leaving particle is in the outlet log
         {
-            solid += 4.0/3.0*dem::pi*std::pow(P.radius[i], 3);
+            const scalar V = 4.0/3.0*dem::pi*std::pow(P.radius[i], 3);
+            expected += massBasis
+                ? w.waterContent*setup_.materials[P.material[i]].density*V/w.liquidDensity
+                : w.waterContent*V;
         }
     }
     for (const dem::OutletRecord& r : system_.outletLog())
     {
-        solid += dem::pi/6*std::pow(r.diameter, 3);
+        expected += massBasis
+            ? w.waterContent*r.mass/w.liquidDensity
+            : w.waterContent*dem::pi/6*std::pow(r.diameter, 3);
     }
-    scalar wv = w.waterContent;
-    if (w.basis == dem::bridge::WaterContentBasis::MassPerSolidMass && !setup_.injections.empty())
-    {
-        wv *= setup_.materials[setup_.injections[0].spec.material].density/w.liquidDensity;
-    }
-    const scalar expected = wv*solid;
     const scalar err = mag(b.total() - expected)/max(expected, VSMALL);
     if (err > 1e-9)
     {
@@ -906,7 +908,10 @@ Foam::wetDEM::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     {
         mkDir(mesh.time().path()/"VTK"/"particles");
         mkDir(mesh.time().path()/"postProcessing"/"dem"/"0");
-        dem::writeWallsVTP(system_.walls(), mesh.time().path()/"VTK"/"walls.vtp");
+        guarded(dict_, "walls (VTK/walls.vtp)", [&]
+        {
+            dem::writeWallsVTP(system_.walls(), mesh.time().path()/"VTK"/"walls.vtp");
+        });
         const fileName statsPath
         (
             mesh.time().path()/"postProcessing"/"dem"/"0"/"demStatistics.dat"
