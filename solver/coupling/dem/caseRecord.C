@@ -11,8 +11,8 @@ namespace
 
     const std::string absent("(absent)");
 
-    //- An entry's value as text, numbers in full precision (7400 and
-    //  7.4e3 are the same value)
+    //- An entry's value as text, numbers to 15 digits (more than a case
+    //  gives; 7400 and 7.4e3 are the same value)
     std::string entryText(const entry* e)
     {
         if (!e)

@@ -16,10 +16,15 @@ Description
     postProcessing/dem/0/demStatistics.dat.
 
     Accounting is checked every fluid step: particles inserted = in the domain
-    + left through outlets.
+    + left through outlets; and every particle lies in a cell of the mesh
+    (locate), or the run stops naming the ones that left it another way.
+    A restart checks that its time is complete and that the case is the one
+    that wrote it (caseRecord.H).
 
 SourceFiles
-    demCloud.C
+    demCloud.C (set-up, time step, particles located in the mesh)
+    demCloudChecks.C (the checks of the case and of the accounting)
+    demCloudIO.C (output at write times, restart)
 
 \*---------------------------------------------------------------------------*/
 
@@ -115,9 +120,9 @@ class demCloud
     //- A row of demStatistics.dat (dem::WriteError if it cannot be written)
     void writeStatisticsRow(const dem::Diagnostics& d);
     //- The index of this write time, for particleWriteEvery
-    label writeIndex() const;
+    label writeIndex();
     //- Write times of this run (for writeControl clockTime, cpuTime)
-    mutable label writesThisRun_ = 0;
+    label writesThisRun_ = 0;
     //- On restart: the time up to which the output files are kept (the
     //  restart time and half a fluid step, for its rounding)
     scalar restartTime() const;
