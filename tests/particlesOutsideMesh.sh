@@ -6,7 +6,8 @@
 #   stop the run, naming them (40 of 50 were counted "in the domain");
 # - coupled (settlingSphere): a sphere that leaves through a plain patch
 #   stops the run (it fell on with no drag and no message);
-# - an outlet on a curved patch is refused (its box removed every particle).
+# - an outlet on a curved patch is refused (its box removed every particle),
+#   and so is a tilted one (its axis-aligned box would reach into the tank).
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/etc/wetDEMFoam.env" || exit 1
 work=$(mktemp -d)
@@ -63,6 +64,13 @@ cp -r "$base" "$work/curvedOutlet"
 stops curvedOutlet "$work/curvedOutlet" \
     "sed -i 's/outlets         (outlet);/outlets         (outlet cylinderWall);/' $P" no \
     'demProperties' 'Outlet patch cylinderWall .* is not planar'
+
+# a planar outlet tilted by 30 deg (the whole tank rotated): its axis-aligned
+# removal box would reach into the tank
+cp -r "$base" "$work/tiltedOutlet"
+stops tiltedOutlet "$work/tiltedOutlet" \
+    "transformPoints -rollPitchYaw '(0 30 0)' > log.transformPoints 2>&1 && sed -i 's/count       50;/count       5;/; s/region      { type cylinder; base (0 0 0.0285); axis (0 0 1); radius 0.0385; length 0.138; }/region { type box; min (-0.005 -0.005 0.05); max (0.005 0.005 0.06); }/' $P" no \
+    'demProperties' 'Outlet patch outlet .* is planar but tilted'
 
 echo "particlesOutsideMesh: $fails failed"
 [ $fails = 0 ]

@@ -218,7 +218,7 @@ void Foam::wetDEM::demCloud::addOutlets()
         const polyPatch& pp = mesh_.boundaryMesh()[patchi];
         vector n(sum(pp.faceAreas()));
         n /= mag(n) + VSMALL;
-        checkPlanarOutlet(pp, n);
+        checkOutletPlane(pp, n);
         // the removal region: a box from the patch outwards, 20 diameters
         // deep, so that a particle whose centre crosses the patch leaves
         boundBox bb(pp.localPoints(), false);

@@ -89,8 +89,9 @@ class demCloud
     void addAnalyticWalls();
     void addStlWalls();
     void addOutlets();
-    //- Stop unless outlet patch pp (mean normal n) is planar
-    void checkPlanarOutlet(const polyPatch& pp, const vector& n) const;
+    //- Stop unless outlet patch pp (mean normal n) is planar and normal to
+    //  an axis
+    void checkOutletPlane(const polyPatch& pp, const vector& n) const;
     void addGates();
     void checkPairs() const;
     void checkInjectionRegions() const;

@@ -17,7 +17,7 @@
 // the run): each stops with a message naming the file and keyword.
 
 
-void Foam::wetDEM::demCloud::checkPlanarOutlet
+void Foam::wetDEM::demCloud::checkOutletPlane
 (
     const polyPatch& pp,
     const vector& n
@@ -48,6 +48,19 @@ void Foam::wetDEM::demCloud::checkPlanarOutlet
             << " that cross a plane; name a planar patch (for example the"
             << " outflow face of a hole), or split this one into planar patches"
             << exit(FatalIOError);
+    }
+    // the box is aligned with the axes: for a tilted plane the box of the
+    // patch's bounds reaches into the domain and removes particles that
+    // have not crossed it
+    if (cmptMax(cmptMag(n)) < std::cos(degToRad(1.0)))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Outlet patch " << pp.name() << " (keyword outlets in "
+            << dict_.objectPath() << ") is planar but tilted: its normal " << n
+            << " lies more than 1 deg from the x, y and z axes. An outlet"
+            << " removes the particles in a box from the patch outwards, which"
+            << " is aligned with the axes; orient the mesh so that the outlet"
+            << " is normal to an axis" << exit(FatalIOError);
     }
 }
 
