@@ -129,6 +129,12 @@ if [ $st = 0 ] && [ "${n:-0}" -ge 19 ] && [ "${n:-0}" -le 21 ]; then
 else
     echo "FAIL pour into a small box (exit $st, inserted ${n:-none})"; tail -8 "$c/log"; fails=$((fails + 1))
 fi
+# the progress line at the end of the run: time, share of endTime, particles
+if grep -Eq "^progress: t = 0.1 s \(100 % of endTime 0.1 s\); particles $n in, 0 left, discharge stalled: no; DEM [0-9]+ steps/s; wall [0-9]+ s$" "$c/log"; then
+    echo "PASS progress line: $(grep '^progress:' "$c/log" | tail -1)"
+else
+    echo "FAIL progress line:"; grep '^progress' "$c/log" | tail -2; fails=$((fails + 1))
+fi
 c="$work/writeEveryTimeStep"
 cp -r "$dry" "$c"
 sed -i 's/^endTime .*/endTime 0.1;/; s/^writeControl .*/writeControl timeStep;/; s/^writeInterval .*/writeInterval 10;/' "$c/system/controlDict"

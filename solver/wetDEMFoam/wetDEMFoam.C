@@ -46,6 +46,7 @@ Usage
 #include "momentumExchangeModel.H"
 #include "demCloud.H"
 #include "particleCoupling.H"
+#include "runProgress.H"
 
 int main(int argc, char *argv[])
 {
@@ -79,6 +80,8 @@ int main(int argc, char *argv[])
     {
         return demParticles ? long(demParticles->system().particles().size()) : 0;
     };
+
+    wetDEM::runProgress progress(runTime, demParticles.get());
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -187,6 +190,7 @@ int main(int argc, char *argv[])
             cost.writeInterval(Info, nParticles());
         }
 
+        progress.report();
         runTime.printExecutionTime(Info);
     }
 
