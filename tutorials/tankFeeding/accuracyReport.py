@@ -13,7 +13,9 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bin"))
+# the project's bin/ (shared helpers), wherever the case was copied
+sys.path.insert(0, os.path.join(os.environ.get("WETDEMFOAM_DIR") or sys.exit(
+    "source etc/wetDEMFoam.env of your wetDEMFoam first: it sets WETDEMFOAM_DIR"), "bin"))
 import accuracyTable as at  # noqa: E402
 
 run_dir, out_dir = sys.argv[1:3]

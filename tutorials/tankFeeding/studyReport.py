@@ -24,7 +24,10 @@ import numpy as np
 
 run_dir, out_dir, geometry, variant = sys.argv[1:5]
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(os.environ.get("WETDEMFOAM_DIR", os.path.join(here, "..", "..")), "bin"))
+
+# the project's bin/ (shared helpers), wherever the case was copied
+sys.path.insert(0, os.path.join(os.environ.get("WETDEMFOAM_DIR") or sys.exit(
+    "source etc/wetDEMFoam.env of your wetDEMFoam first: it sets WETDEMFOAM_DIR"), "bin"))
 from foamFields import read_table  # noqa: E402
 
 RHO_P = 7400.0
