@@ -11,7 +11,8 @@ Description
     outlet patches that remove particles, gates that open at a given time.
 
     Each fluid time step it sub-cycles the DEM up to the fluid time; at each
-    write time it writes the particles (VTK/particles/*.vtp + particles.pvd),
+    write time it writes the particles (VTK/particles/particles_<time>.vtp and
+    VTK/particles.pvd),
     the DEM state for restart (<time>/dem/state.bin, atomically) and a line of
     postProcessing/dem/0/demStatistics.dat.
 
@@ -136,6 +137,9 @@ public:
     TypeName("demCloud");
 
     demCloud(const fvMesh& mesh, const vector& g);
+
+    //- TypeName declares a virtual type(): the destructor is virtual too
+    virtual ~demCloud() = default;
 
     //- Advance the DEM to the mesh's current time
     void evolve();

@@ -136,7 +136,7 @@ void Foam::wetDEM::demCloud::checkInserted
 {
     const dem::Particles& P = system_.particles();
     label outside = 0;
-    point first;
+    point first(Zero);
     for (label i = from; i < label(P.size()); ++i)
     {
         const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());

@@ -629,7 +629,7 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         (
             o, {"massFlowWindow", "particleWriteEvery", "stallWindow", "tracerLayers"}
         );
-        const scalar w = 0.1, one = 1;
+        const scalar w = 0.1;
         s.massFlowWindow = getInRange(o, "massFlowWindow", SMALL, GREAT, &w);
         const label every = 1, none = 0;
         s.particleWriteEvery =
