@@ -17,7 +17,7 @@ namespace dem {
 
 using namespace vtkxml;
 
-void System::writeVTP(const std::string& path, bool binary) const {
+std::vector<std::int32_t> System::coordinationNumbers() const {
     const State& s = *s_;
     const Particles& p = s.p;
     const std::size_t N = p.size();
@@ -31,6 +31,14 @@ void System::writeVTP(const std::string& path, bool binary) const {
                     ++coord[j];
                 }
             }
+    return coord;
+}
+
+void System::writeVTP(const std::string& path, bool binary) const {
+    const State& s = *s_;
+    const Particles& p = s.p;
+    const std::size_t N = p.size();
+    const std::vector<std::int32_t> coord = coordinationNumbers();
     std::vector<double> diam(N);
     for (std::size_t i = 0; i < N; ++i) diam[i] = 2.0 * p.radius[i];
     std::vector<std::int64_t> ids(p.id.begin(), p.id.end());

@@ -229,6 +229,9 @@ public:
     std::size_t neighbourPairs() const;
     const std::string& lawName() const;
 
+    // Particle-particle contacts (touching spheres) of each particle, index by index.
+    std::vector<std::int32_t> coordinationNumbers() const;
+
     // Output: particles as VTK XML PolyData (.vtp); a .pvd time series; checkpoint.
     void writeVTP(const std::string& path, bool binary = true) const;
     // Appends `vtpFile` at time() to the series file (rewritten atomically).

@@ -119,6 +119,9 @@ class demCloud
     void restartIfPossible();
     void tagTracerLayers();
     void writeDischarged() const;
+    //- The particles as the OpenFOAM cloud <time>/lagrangian/particles
+    //  (positions, d, U, omega, force, coordination, id, tag, liquid)
+    void writeLagrangian() const;
     //- A row of demStatistics.dat (dem::WriteError if it cannot be written)
     void writeStatisticsRow(const dem::Diagnostics& d);
     //- The index of this write time, for particleWriteEvery

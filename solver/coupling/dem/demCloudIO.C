@@ -4,7 +4,10 @@
 #include "OStringStream.H"
 #include "Time.H"
 #include "OSspecific.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
 #include "dem/atomic_file.hpp"
+#include "dem/errors.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -63,6 +66,70 @@ void Foam::wetDEM::demCloud::writeDischarged() const
         mesh_.time().globalPath()/"postProcessing"/"dem"/"0"/"discharged.dat",
         os.str()
     );
+}
+
+
+void Foam::wetDEM::demCloud::writeLagrangian() const
+{
+    // the particles as an OpenFOAM cloud, <time>/lagrangian/particles/, so
+    // that paraFoam (ParaView's OpenFOAM reader) shows them with the fluid
+    // and foamToVTK converts them: OpenFOAM's own Cloud writes the positions
+    // (barycentric coordinates in the tet of the cell, and the x y z form)
+    const dem::Particles& P = system_.particles();
+    passiveParticleCloud cloud(mesh_, "particles", IDLList<passiveParticle>());
+    DynamicList<label> in;
+    for (label i = 0; i < label(P.size()); ++i)
+    {
+        if (cells_[i] >= 0)   // not leaving through an outlet
+        {
+            in.append(i);
+            cloud.addParticle
+            (
+                new passiveParticle
+                (
+                    mesh_, point(P.x[i].x(), P.x[i].y(), P.x[i].z()), cells_[i]
+                )
+            );
+        }
+    }
+    cloud.write();
+    if (in.empty())
+    {
+        return;
+    }
+    const std::vector<std::int32_t> coordination = system_.coordinationNumbers();
+    auto vec = [](const dem::Vec3& v) { return vector(v.x(), v.y(), v.z()); };
+    IOField<scalar> d(cloud.fieldIOobject("d", IOobject::NO_READ), in.size());
+    IOField<vector> U(cloud.fieldIOobject("U", IOobject::NO_READ), in.size());
+    IOField<vector> omega(cloud.fieldIOobject("omega", IOobject::NO_READ), in.size());
+    IOField<vector> force(cloud.fieldIOobject("force", IOobject::NO_READ), in.size());
+    IOField<label> coord(cloud.fieldIOobject("coordination", IOobject::NO_READ), in.size());
+    IOField<label> id(cloud.fieldIOobject("id", IOobject::NO_READ), in.size());
+    IOField<label> tag(cloud.fieldIOobject("tag", IOobject::NO_READ), in.size());
+    IOField<scalar> liquid(cloud.fieldIOobject("liquid", IOobject::NO_READ), in.size());
+    forAll(in, k)
+    {
+        const label i = in[k];
+        d[k] = 2*P.radius[i];
+        U[k] = vec(P.v[i]);
+        omega[k] = vec(P.omega[i]);
+        force[k] = vec(P.f[i]);
+        coord[k] = coordination[i];
+        id[k] = label(P.id[i]);
+        tag[k] = P.tag[i];
+        liquid[k] = P.liquid[i];
+    }
+    const bool ok =
+        d.write() && U.write() && omega.write() && force.write() && coord.write()
+     && id.write() && tag.write() && liquid.write();
+    if (!ok)
+    {
+        throw dem::WriteError
+        (
+            "writing the particle fields of " + mesh_.time().timePath()
+          + "/lagrangian/particles failed"
+        );
+    }
 }
 
 
@@ -138,6 +205,10 @@ void Foam::wetDEM::demCloud::write()
             system_.writeVTP(rt.path()/"VTK"/"particles"/name);
             pvd_.append({system_.time(), "particles/" + name});
             writePVD(rt.path()/"VTK"/"particles.pvd", pvd_);
+            if (setup_.lagrangian)
+            {
+                writeLagrangian();
+            }
         }
         writeDischarged();
         mkDir(rt.timePath()/"dem");

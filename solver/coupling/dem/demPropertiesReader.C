@@ -627,8 +627,13 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         const dictionary& o = dict.subDict("output");
         checkKeywords
         (
-            o, {"massFlowWindow", "particleWriteEvery", "stallWindow", "tracerLayers"}
+            o,
+            {
+                "massFlowWindow", "particleWriteEvery", "stallWindow", "tracerLayers",
+                "lagrangian"
+            }
         );
+        s.lagrangian = o.getOrDefault<bool>("lagrangian", true);
         const scalar w = 0.1;
         s.massFlowWindow = getInRange(o, "massFlowWindow", SMALL, GREAT, &w);
         const label every = 1, none = 0;

@@ -33,7 +33,7 @@ Description
                             maxAttempts 200; } }   // trial positions per particle
     gates           { hole { type disc; centre (0 0 0); normal (0 0 1); radius 0.01;
                              material wall; openAt 0.5; } }
-    output          { massFlowWindow 0.1; particleWriteEvery 1; }
+    output          { massFlowWindow 0.1; particleWriteEvery 1; lagrangian yes; }
     liquid          // with contactModel adhesion liquidBridge
     {
         waterContent 0.1; basis volume;   // volume: V_liquid/V_solid; mass: m_liquid/m_solid
@@ -135,8 +135,12 @@ struct demSetup
     //- Which material pairs were given (nMat x nMat, symmetric)
     List<bool> pairGiven;
     scalar massFlowWindow = 0.1;
-    //- Write the particles (.vtp) at every n-th write time
+    //- Write the particles (.vtp, and the lagrangian cloud) at every n-th
+    //  write time
     label particleWriteEvery = 1;
+    //- Also write them as the OpenFOAM cloud <time>/lagrangian/particles
+    //  (paraFoam, foamToVTK)
+    bool lagrangian = true;
     //- Stop and report when no particle leaves for this long [s] while the
     //  gates are open and particles remain (0: never)
     scalar stallWindow = 0;
