@@ -8,7 +8,8 @@ timed static phase, then discharge. Prints particle-steps per second of each cod
 their ratio, peak memory per particle (/usr/bin/time; with MPI the sum of the ranks' peaks) and the discharge mass flow of both
 against Beverloo. Medians over --repeat runs, the two codes alternating.
 
-usage: compare_liggghts.py --bench build/libDEM/bench_hopper [--n 20000 80000] [--E 2.7e6 5e6]
+usage: compare_liggghts.py --bench build/libDEM/bench_hopper [--bench-also OTHER/bench_hopper]
+                           [--n 20000 80000] [--E 2.7e6 5e6]
                            [--threads 1 2] [--repeat 3] [--settle 0.4] [--static 2000] [--discharge 0.4]
                            [--libdem-only]
 --libdem-only runs libDEM alone (the scaling of its cost per particle-step with N, e.g.
@@ -41,8 +42,8 @@ def run(cmd, cwd, env=None, ranks=0):
     return out, sum(peaks)
 
 
-def libdem(a, n, E, threads, work):
-    cmd = [a.bench, "-n", str(n), "-E", str(E), "-threads", str(threads), "-settle", str(a.settle),
+def libdem(a, n, E, threads, work, bench=None):
+    cmd = [bench or a.bench, "-n", str(n), "-E", str(E), "-threads", str(threads), "-settle", str(a.settle),
            "-static", str(a.static), "-discharge", str(a.discharge), "-skin", str(a.skin)]
     if a.settle_speed > 0:
         cmd += ["-settleSpeed", str(a.settle_speed)]
@@ -81,6 +82,9 @@ def liggghts(a, n, E, procs, work, geo):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bench", required=True)
+    ap.add_argument("--bench-also", help="a second libDEM build's bench_hopper (for example one for "
+                    "x86-64-v3, the CPUs without AVX-512), run in turn with the first and LIGGGHTS; "
+                    "a line for each build")
     ap.add_argument("--n", type=int, nargs="+", default=[20000])
     ap.add_argument("--E", type=float, nargs="+", default=[2.7e6])
     ap.add_argument("--threads", type=int, nargs="+", default=[1])
@@ -95,6 +99,7 @@ def main():
                          "(a taller bed takes longer: the static phase is then a settled bed at every N)")
     a = ap.parse_args()
     a.bench = os.path.abspath(a.bench)
+    builds = [a.bench] + ([os.path.abspath(a.bench_also)] if a.bench_also else [])
     if a.settle_speed > 0 and not a.libdem_only:
         sys.exit("--settle-speed is for --libdem-only (LIGGGHTS' input settles a fixed number of steps)")
     beverloo = 0.58 * 0.6 * 7400 * math.sqrt(9.81) * (0.016 - 1.5 * 0.002) ** 2.5
@@ -125,16 +130,20 @@ def main():
                                      capture_output=True, text=True, env=env).stdout
                 geo = dict(re.findall(r"(\w+)=(\S+)", re.search(r"GEOMETRY (.*)", out).group(1)))
                 for th in a.threads:
-                    # alternate the two codes, so that a change of the machine's load hits both
-                    L, G = [], []
+                    # alternate the codes, so that a change of the machine's load hits all
+                    L, G = {b: [] for b in builds}, []
                     for _ in range(a.repeat):
-                        L.append(libdem(a, n, E, th, work))
+                        for b in builds:
+                            L[b].append(libdem(a, n, E, th, work, b))
                         G.append(liggghts(a, n, E, th, work, geo))
                     med = lambda R, k: statistics.median(r[k] for r in R)
-                    print("%7d %8.3g %3d | %.3e / %.3e | %.3e / %.3e | %5.2f / %5.2f | %6.0f / %6.0f | %.4f %.4f" % (
-                        n, E, th, med(L, "static"), med(G, "static"), med(L, "discharge"), med(G, "discharge"),
-                        med(L, "static") / med(G, "static"), med(L, "discharge") / med(G, "discharge"),
-                        med(L, "rss"), med(G, "rss"), med(L, "flow"), med(G, "flow")), flush=True)
+                    for b in builds:
+                        R = L[b]
+                        print("%7d %8.3g %3d | %.3e / %.3e | %.3e / %.3e | %5.2f / %5.2f | %6.0f / %6.0f | %.4f %.4f%s" % (
+                            n, E, th, med(R, "static"), med(G, "static"), med(R, "discharge"), med(G, "discharge"),
+                            med(R, "static") / med(G, "static"), med(R, "discharge") / med(G, "discharge"),
+                            med(R, "rss"), med(G, "rss"), med(R, "flow"), med(G, "flow"),
+                            "  (%s)" % os.path.relpath(b) if len(builds) > 1 else ""), flush=True)
 
 
 if __name__ == "__main__":

@@ -750,52 +750,10 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
     };
     PairBatch& b = batchT;  // the scalar pass 1 keeps every pair in one batch
 
-    // pass 1, over this thread's rows (static schedule: one contiguous chunk, in order)
-    const Index front = s.listAhead;  // the first reads' front: row i + front
-#if DEM_ROW_LANES
-    [[maybe_unused]] const bool prefetchHist = s.hist.size() * sizeof(double) >= kPrefetchHistoryFrom;
-    [[maybe_unused]] const Index prefetchLanes = N >= kPrefetchLanesFarFrom ? kPrefetchLanesFar : kPrefetchLanes;
-    if (s.cand.on && s.cand.start.size() == p.size() + 1) {  // the contact candidates' rows
-        const Index* cs = s.cand.start.data();
-        const Index* cj = s.cand.j.data();
-        const Index* ck = s.cand.k.data();
-        const Index cEnd = cs[N];
-#pragma omp for schedule(static) nowait
-        for (Index i = 0; i < N; ++i) {
-            if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
-            if (i + front < N) prefetchFront(HP, F, T, i + front);
-            if (i + kPrefetchRowStarts <= N) __builtin_prefetch(cs + i + kPrefetchRowStarts);
-            if (cs[i] != cs[i + 1])
-                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, prefetchLanes, i,
-                                              cs[i], cs[i + 1], cEnd, F, T, processT, processB);
-        }
-    } else
-#endif
-#pragma omp for schedule(static) nowait
-    for (Index i = 0; i < N; ++i) {
-        const Index kb = start[i], ke = start[i + 1];
-        if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
-        if (i + front < N) prefetchFront(HP, F, T, i + front);
-        if (kb == ke) continue;
-        const HotParticle& hi = HP[i];
-        const Vec3 xi = hi.x;
-        const double Ri = hi.r;
-#if DEM_ROW_LANES
-        rowLanes<A::enabled, H, false>(batchT, batchB, HP, nbr, nullptr, act, hist, prefetchHist, prefetchLanes, i, kb,
-                                       ke, kEnd, F, T, processT, processB);
-        continue;
-#endif
-        for (Index k = kb; k < ke; ++k) {
-            // the gather of HP[j] misses the caches (measured: the loads of hj took ~45 % of this
-            // pass): fetch the partner a few pairs ahead, both lines, and its force/torque slots
-            if (k + kPrefetch < kEnd) {
-                const Index jp = nbr[k + kPrefetch];
-                __builtin_prefetch(&HP[jp]);
-                __builtin_prefetch(reinterpret_cast<const char*>(&HP[jp]) + 64);
-                __builtin_prefetch(&F[jp], 1);
-                __builtin_prefetch(&T[jp], 1);
-            }
-            const Index j = nbr[k];
+    // the scalar pass 1's pair: partner j at list position k, appended to the batch when it touches
+    // (or, wet, when active); the same operations for the whole list's rows and the candidates'
+    [[maybe_unused]] auto scalarPair = [&](Index i, const Vec3& xi, double Ri, const HotParticle& hi, Index j,
+                                           Index k) {
             const HotParticle& hj = HP[j];
             const Vec3 dx = xi - hj.x;
             const double d2 = dx.squaredNorm();
@@ -827,7 +785,75 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 if constexpr (H > 0) std::fill(hist + k * H, hist + k * H + H, 0.0);
             }
             if (b.n == kBatch) processT();
+    };
+    // the gather of HP[j] misses the caches (measured: the loads of hj took ~45 % of this pass):
+    // fetch the partner a few pairs ahead, both lines, and its force/torque slots
+    [[maybe_unused]] auto prefetchPartner = [&](Index jp) {
+        __builtin_prefetch(&HP[jp]);
+        __builtin_prefetch(reinterpret_cast<const char*>(&HP[jp]) + 64);
+        __builtin_prefetch(&F[jp], 1);
+        __builtin_prefetch(&T[jp], 1);
+    };
+    // pass 1, over this thread's rows (static schedule: one contiguous chunk, in order)
+    const Index front = s.listAhead;  // the first reads' front: row i + front
+#if DEM_ROW_LANES
+    [[maybe_unused]] const bool prefetchHist = s.hist.size() * sizeof(double) >= kPrefetchHistoryFrom;
+    [[maybe_unused]] const Index prefetchLanes = N >= kPrefetchLanesFarFrom ? kPrefetchLanesFar : kPrefetchLanes;
+    if (s.cand.on && s.cand.start.size() == p.size() + 1) {  // the contact candidates' rows
+        const Index* cs = s.cand.start.data();
+        const Index* cj = s.cand.j.data();
+        const Index* ck = s.cand.k.data();
+        const Index cEnd = cs[N];
+#pragma omp for schedule(static) nowait
+        for (Index i = 0; i < N; ++i) {
+            if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
+            if (i + front < N) prefetchFront(HP, F, T, i + front);
+            if (i + kPrefetchRowStarts <= N) __builtin_prefetch(cs + i + kPrefetchRowStarts);
+            if (cs[i] != cs[i + 1])
+                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, prefetchLanes, i,
+                                              cs[i], cs[i + 1], cEnd, F, T, processT, processB);
         }
+    } else
+#endif
+#if !DEM_ROW_LANES
+    // the contact candidates' rows (contact_candidates.cpp): the pairs that can touch, in the
+    // list's order, so the same kept pairs in the same order as the whole rows (the same bits)
+    if (s.cand.on && s.cand.start.size() == p.size() + 1) {
+        const Index* cs = s.cand.start.data();
+        const Index* cj = s.cand.j.data();
+        const Index* ck = s.cand.k.data();
+        const Index cEnd = cs[N];
+#pragma omp for schedule(static) nowait
+        for (Index i = 0; i < N; ++i) {
+            const Index qb = cs[i], qe = cs[i + 1];
+            if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
+            if (i + front < N) prefetchFront(HP, F, T, i + front);
+            if (qb == qe) continue;
+            const HotParticle& hi = HP[i];
+            for (Index q = qb; q < qe; ++q) {
+                if (q + kPrefetch < cEnd) prefetchPartner(cj[q + kPrefetch]);
+                scalarPair(i, hi.x, hi.r, hi, cj[q], ck[q]);
+            }
+        }
+    } else
+#endif
+#pragma omp for schedule(static) nowait
+    for (Index i = 0; i < N; ++i) {
+        const Index kb = start[i], ke = start[i + 1];
+        if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
+        if (i + front < N) prefetchFront(HP, F, T, i + front);
+        if (kb == ke) continue;
+#if DEM_ROW_LANES
+        rowLanes<A::enabled, H, false>(batchT, batchB, HP, nbr, nullptr, act, hist, prefetchHist, prefetchLanes, i, kb,
+                                       ke, kEnd, F, T, processT, processB);
+        continue;
+#else
+        const HotParticle& hi = HP[i];
+        for (Index k = kb; k < ke; ++k) {
+            if (k + kPrefetch < kEnd) prefetchPartner(nbr[k + kPrefetch]);
+            scalarPair(i, hi.x, hi.r, hi, nbr[k], k);
+        }
+#endif
     }
     processT();
     if constexpr (A::enabled) processB();  // only wet laws fill the beyond-contact batch
@@ -858,9 +884,7 @@ void forcesKernel(System::State& s) {
     const double* II = p.invInertia.data();
     const int* MAT = p.material.data();
     refreshHot(s);
-#if DEM_ROW_LANES
-    if (!s.cand.valid || s.cand.expired) buildContactCandidates(s);  // the pass 1 of the lanes scans them
-#endif
+    if (!s.cand.valid || s.cand.expired) buildContactCandidates(s);  // pass 1 scans them
     const Index nNear = static_cast<Index>(s.wallNear.size());
     double maxRatio = 0.0;
     long nc = 0, nw = 0;
@@ -1227,7 +1251,7 @@ const KernelSet* pickN(const ContactModel& m, TypeList<Ns...>) {
 
 }  // namespace
 
-bool contactCandidatesSupported() { return DEM_ROW_LANES != 0; }
+bool contactCandidatesSupported() { return true; }
 
 const KernelSet& selectKernel(const ContactModel& m) {
     auto check = [](const std::string& slot, const std::string& v, bool ok, const std::string& valid) {

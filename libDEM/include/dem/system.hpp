@@ -87,7 +87,7 @@ struct SystemConfig {
     bool relativeRebuild = true;      // rebuild on relative displacements (list_validity.cpp); false: max |dx| > skin/2
     bool contactCandidates = true;    // the force pass scans only the list pairs that can touch before the
                                       // candidates' next build (contact_candidates.cpp; the same results);
-                                      // used by the AVX-512 pass 1 only (contactCandidatesSupported())
+                                      // used by pass 1, the AVX-512 lanes and the scalar form alike
     bool dryPassWithoutLiquid = true; // a liquid-bridge law in a scene without liquid (no bridge, no film
                                       // that can form one, no lubrication model) runs its dry law's force
                                       // pass: the wet pass's results (bitwise, unless a row's bridged-pairs
