@@ -75,8 +75,8 @@ pos = 12                                              # magic, version
 for _ in range(2):                                    # the note, the law's name
     n, = struct.unpack_from("<Q", b, pos); pos += 8 + n
 nmat, H = struct.unpack_from("<ii", b, pos); pos += 8
-for _ in range(nmat):                                 # name, E, nu, rho, rigid
-    n, = struct.unpack_from("<Q", b, pos); pos += 8 + n + 24 + 1
+for _ in range(nmat):                                 # name, E, nu, rho, rigid, l
+    n, = struct.unpack_from("<Q", b, pos); pos += 8 + n + 24 + 1 + 8
 pos += 8 + 8 + 8 + 8 + 8 + 8 + 1                      # time .. needRebuild
 n, = struct.unpack_from("<Q", b, pos); pos += 8 + 24 * n   # positions
 n, = struct.unpack_from("<Q", b, pos); pos += 8             # velocities

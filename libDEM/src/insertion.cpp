@@ -125,6 +125,28 @@ SizeDistribution SizeDistribution::discrete(const std::vector<double>& d, const 
     return s;
 }
 
+SizeDistribution SizeDistribution::scaled(double l) const {
+    SizeDistribution s = *this;
+    if (l == 1.0) return s;
+    switch (kind) {
+        case Kind::Constant:
+        case Kind::Uniform:
+        case Kind::Normal:  // mean and standard deviation
+            s.p1 = p1 * l;
+            s.p2 = p2 * l;
+            break;
+        case Kind::LogNormal:  // the mean of ln d moves by ln l; sigma unchanged
+            s.p1 = p1 + std::log(l);
+            break;
+        case Kind::Discrete:
+            for (double& d : s.values) d *= l;
+            break;
+    }
+    s.dmin = dmin * l;
+    s.dmax = dmax * l;
+    return s;
+}
+
 void SizeDistribution::check() const {
     if (!(dmin > 0.0) || dmax < dmin)
         throw InputError("size distribution: need 0 < dmin <= dmax (got dmin " + std::to_string(dmin) + ", dmax " +

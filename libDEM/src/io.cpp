@@ -90,7 +90,7 @@ constexpr char kMagic[8] = {'L', 'I', 'B', 'D', 'E', 'M', 'C', 'K'};
 // 1: original; 2: Particles::liquid; 3: OutletRecord::liquid and the wet block (reach, left
 // liquid, counters). Versions 1 and 2 are still read (liquid 0 when absent).
 // 4: State::wallReachTaken (liquid bridges); 5: the application's note right after the version,
-// and the materials (name, E, nu, rho, rigid) after the counts.
+// and the materials (name, E, nu, rho, rigid, coarse graining ratio) after the counts.
 constexpr std::uint32_t kVersion = 5;
 // OutletRecord before version 3
 struct OutletRecordV2 {
@@ -166,6 +166,7 @@ void System::writeCheckpoint(const std::string& path, const std::string& note) c
         w.put(mat.poissonRatio);
         w.put(mat.density);
         w.put<std::uint8_t>(mat.rigid);
+        w.put(mat.coarseGraining);
     }
     w.put(s.time);
     w.put<std::int64_t>(s.step);
@@ -299,6 +300,7 @@ void System::readCheckpoint(const std::string& path) {
             const std::string name = r.str();
             const double E = r.get<double>(), nu = r.get<double>(), rho = r.get<double>();
             const bool rigid = r.get<std::uint8_t>();
+            const double l = r.get<double>();
             const Material& now = s.materials[m];
             std::ostringstream diff;
             diff.precision(10);
@@ -307,6 +309,7 @@ void System::readCheckpoint(const std::string& path) {
             else if (nu != now.poissonRatio) diff << "poissonRatio " << now.poissonRatio << ", it was " << nu;
             else if (rho != now.density) diff << "density " << now.density << ", it was " << rho;
             else if (rigid != now.rigid) diff << "rigid " << now.rigid << ", it was " << rigid;
+            else if (l != now.coarseGraining) diff << "coarseGraining " << now.coarseGraining << ", it was " << l;
             if (!diff.str().empty())
                 throw InputError("checkpoint '" + path + "' was written with other materials: in this scene " +
                                  (name == now.name ? "material '" + name + "' has " : std::string()) + diff.str() +

@@ -2,6 +2,7 @@
 
 #include "dem/errors.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -13,6 +14,8 @@ int MaterialTable::add(const Material& m) {
     if (!(m.poissonRatio >= 0.0 && m.poissonRatio < 0.5))
         throw InputError("material '" + m.name + "': poissonRatio must be in [0, 0.5)");
     if (m.density < 0.0) throw InputError("material '" + m.name + "': density must be >= 0");
+    if (!(m.coarseGraining >= 1.0 && m.coarseGraining < 1e3))
+        throw InputError("material '" + m.name + "': coarseGraining (the parcel's ratio l) must be in [1, 1000)");
     if (find(m.name) >= 0 && !m.name.empty())
         throw InputError("material '" + m.name + "' defined twice");
     const int n = size();
@@ -36,6 +39,10 @@ void MaterialTable::setPair(int a, int b, const PairProperties& p) {
         throw InputError("setPair: material index out of range (have " + std::to_string(n) + ")");
     pairs_.push_back(p);
     set_[a * n + b] = set_[b * n + a] = static_cast<int>(pairs_.size()) - 1;
+}
+
+double MaterialTable::pairCoarseGraining(int a, int b) const {
+    return std::max(materials_.at(a).coarseGraining, materials_.at(b).coarseGraining);
 }
 
 const PairProperties& MaterialTable::pair(int a, int b) const {
@@ -118,8 +125,11 @@ std::vector<PairCoeffs> MaterialTable::derive(NormalKind normal) const {
             }
             c.kHertz = 4.0 / 3.0 * c.Estar;
             c.mdRatio = c.Gstar > 0 ? c.Estar / (4.0 * c.Gstar) : 0.0;
-            c.kn = p.linearKn;
-            c.kt = p.linearKt > 0 ? p.linearKt : 2.0 / 7.0 * p.linearKn;
+            // coarse graining: a linear spring's force k delta is similar (l^2) with k x l, as delta
+            // scales with l; Hertz and Mindlin are similar with E, nu unchanged (stiffness ~ sqrt(R delta))
+            const double l = pairCoarseGraining(a, b);
+            c.kn = p.linearKn * l;
+            c.kt = (p.linearKt > 0 ? p.linearKt : 2.0 / 7.0 * p.linearKn) * l;
             if (normal == NormalKind::Linear && !(c.kn > 0.0) && !(A.rigid && B.rigid))
                 throw InputError(who + ": normal model 'linear' needs linearKn > 0");
             c.mu = p.friction;

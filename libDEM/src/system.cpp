@@ -117,8 +117,11 @@ void checkTimeStep(System::State& s, bool announce) {
         const bool wall = wc.wallBridges && s.walls.size() > 0;
         const double m = s.materials[mmin].density * 4.0 / 3.0 * pi * rmin * rmin * rmin;
         const double Rs = wall ? rmin : 0.5 * rmin, ms = wall ? m : 0.5 * m;
-        const double cn = wc.viscousNormal ? bridge::viscous_normal_coefficient(Rs, 0.0, wc.viscosity, wc.minGap) : 0.0;
-        const double ct = wc.viscousTangential ? bridge::viscous_tangential_coefficient(Rs, 0.0, wc.viscosity, wc.minGap) : 0.0;
+        // a parcel's bridges: eta and h_min x l (wet.cpp, coarse graining)
+        const double l = s.materials[mmin].coarseGraining;
+        const double eta = wc.viscosity * l, hMin = wc.minGap * l;
+        const double cn = wc.viscousNormal ? bridge::viscous_normal_coefficient(Rs, 0.0, eta, hMin) : 0.0;
+        const double ct = wc.viscousTangential ? bridge::viscous_tangential_coefficient(Rs, 0.0, eta, hMin) : 0.0;
         if (std::max(cn, ct) > 0.0) tV = ms / std::max(cn, ct);
     }
     if (s.cfg.dt <= 0.0 && s.dt <= 0.0) {

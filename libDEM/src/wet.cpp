@@ -175,12 +175,18 @@ void wetSetup(System::State& s) {
         for (int b = 0; b < nMat; ++b) {
             bridge::WetContactParams& P = w.rt.pair[a * nMat + b];
             const double th = 0.5 * (theta(a) + theta(b));
+            // coarse graining (doc/coarse_graining.md): in the similar state of a parcel pair (radii,
+            // gap and bridge volume^(1/3) x l) every capillary model gives l x the particle force and
+            // the lubrication forces of eqs. (5)-(6) l x too (R*^2/h and R* ln(R*/h) with h_min x l);
+            // stress similarity needs l^2 (Thakur, Ooi & Ahmadian 2016; Chan & Washino 2018): sigma and
+            // eta x l. The thresholds on films follow the volume (l^3) and the thickness (l).
+            const double l = s.materials.pairCoarseGraining(a, b);
             P.capillary.model = model;
-            P.capillary.surface_tension = c.surfaceTension;
+            P.capillary.surface_tension = c.surfaceTension * l;
             P.capillary.contact_angle = th;
             P.capillary.rabinovich_tension_term = c.rabinovichTensionTerm;
-            P.viscous.viscosity = c.viscosity;
-            P.viscous.min_gap = c.minGap;
+            P.viscous.viscosity = c.viscosity * l;
+            P.viscous.min_gap = c.minGap * l;
             P.viscous.normal = c.viscousNormal;
             P.viscous.tangential = c.viscousTangential;
             try {
@@ -190,14 +196,14 @@ void wetSetup(System::State& s) {
             }
             P.formation.transfer = parseTransfer(c.filmTransfer);
             P.formation.fraction = c.transferFraction;
-            P.formation.min_film_volume = c.minFilmVolume;
-            P.formation.min_film_thickness = c.minFilmThickness;
-            P.formation.max_bridge_volume = c.maxBridgeVolume > 0.0 ? c.maxBridgeVolume : kInf;
+            P.formation.min_film_volume = c.minFilmVolume * l * l * l;
+            P.formation.min_film_thickness = c.minFilmThickness * l;
+            P.formation.max_bridge_volume = c.maxBridgeVolume > 0.0 ? c.maxBridgeVolume * l * l * l : kInf;
             P.formation.contact_angle = th;
             P.rupture_split = w.split;
             P.lubrication.model = lub;
             P.lubrication.mu_wet = c.muWet;
-            P.lubrication.min_film_volume = c.minFilmVolume;
+            P.lubrication.min_film_volume = c.minFilmVolume * l * l * l;
             P.lubrication.with_bridge = c.wetFrictionWithBridge;
             if (std::find(thetas.begin(), thetas.end(), th) == thetas.end()) thetas.push_back(th);
         }

@@ -27,6 +27,10 @@ struct SizeDistribution {
     static SizeDistribution logNormal(double mu, double sigma, double dmin, double dmax);  // of ln(d)
     static SizeDistribution discrete(const std::vector<double>& d, const std::vector<double>& numberFraction);
 
+    // The distribution of the diameters times l (coarse graining: the parcels of l x the particles'
+    // diameters); l = 1 returns it unchanged.
+    SizeDistribution scaled(double l) const;
+
     double sample(std::mt19937_64& rng) const;
     double largest() const { return dmax; }
     double smallest() const { return dmin; }

@@ -26,6 +26,13 @@ struct Material {
     double poissonRatio = 0.3;   // nu [-]
     double density = 0.0;        // rho [kg/m^3] (unused for walls)
     bool rigid = false;          // infinitely stiff (walls): no compliance
+    // Coarse graining ratio l >= 1: a particle of this material is a parcel of diameter l d that
+    // stands for l^3 particles of diameter d (its own radius is the parcel's). The laws keep stress
+    // similarity - every contact force on a parcel is l^2 times the force on a particle in the
+    // geometrically similar state, body forces l^3 (Bierwisch et al. 2009, Radl et al. 2011) -
+    // through the pair scale of pairCoarseGraining (doc/coarse_graining.md has each slot's law).
+    // l = 1: the fine model, bitwise.
+    double coarseGraining = 1.0;
 };
 
 // How the viscous normal/tangential damping of the paper's eq. (2) is set.
@@ -87,6 +94,11 @@ public:
     void setDefaultPair(const PairProperties& p) { default_ = p; }
     void setPair(int a, int b, const PairProperties& p);  // symmetric
     const PairProperties& pair(int a, int b) const;
+
+    // The coarse graining ratio of a pair of materials: the larger of the two (a particle-wall pair
+    // takes the particle's, as walls are not coarse-grained; two parcels of different l meet
+    // as the coarser one: an approximation, there is no similar fine state for them).
+    double pairCoarseGraining(int a, int b) const;
 
     // The derived table, size() x size(), row-major; checked (throws InputError).
     std::vector<PairCoeffs> derive(NormalKind normal) const;

@@ -242,7 +242,7 @@ public:
     void writeCheckpoint(const std::string& path, const std::string& note = std::string()) const;
     static std::string checkpointNote(const std::string& path);  // "" for checkpoints before version 5
     // Restores a checkpoint into a System built with the same config, materials and walls
-    // (checked: the contact law, the materials - names, order, E, nu, rho, rigid - and that every
+    // (checked: the contact law, the materials - names, order, E, nu, rho, rigid, coarseGraining - and that every
     // restored value is finite and physical; InputError names what differs or which particle).
     void readCheckpoint(const std::string& path);
 

@@ -219,6 +219,16 @@ void Foam::wetDEM::demCloud::addOutlets()
         vector n(sum(pp.faceAreas()));
         n /= mag(n) + VSMALL;
         checkOutletPlane(pp, n);
+        {
+            // the outlet's narrowest extent across its normal
+            const vector span(boundBox(pp.localPoints(), false).span());
+            scalar width = GREAT;
+            for (direction d = 0; d < 3; ++d)
+            {
+                if (mag(n[d]) < 0.5) width = min(width, span[d]);
+            }
+            checkParcelsAcross("Outlet", name, width);
+        }
         // the removal region: a box from the patch outwards, 20 diameters
         // deep, so that a particle whose centre crosses the patch leaves
         boundBox bb(pp.localPoints(), false);
@@ -270,6 +280,7 @@ void Foam::wetDEM::demCloud::addGates()
         const bool open = mesh_.time().value() >= g.openAt;
         system_.setWallActive(w, !open);
         gates_.append({w, g.openAt, open});
+        checkParcelsAcross("Gate", g.name, 2*g.radius);
     }
 }
 

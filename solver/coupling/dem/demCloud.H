@@ -95,6 +95,9 @@ class demCloud
     void checkOutletPlane(const polyPatch& pp, const vector& n) const;
     void addGates();
     void checkPairs() const;
+    //- Warn when an opening (outlet, gate) of the given width is fewer
+    //  than 8 parcel diameters across (coarse graining)
+    void checkParcelsAcross(const word& what, const word& name, scalar width) const;
     void checkInjectionRegions() const;
     //- Stop when the injections need more memory than the machine has
     void checkMemory() const;

@@ -415,3 +415,35 @@ void Foam::wetDEM::demCloud::checkRestart() const
             << exit(FatalIOError);
     }
 }
+
+
+void Foam::wetDEM::demCloud::checkParcelsAcross
+(
+    const word& what,
+    const word& name,
+    scalar width
+) const
+{
+    // the limit that coarse graining cannot scale away: arches and Beverloo's
+    // empty annulus k l d grow with the parcel, so a hole narrower than a few
+    // parcels discharges otherwise than the particles would
+    const scalar minParcels = 8;
+    for (const demInjection& in : setup_.injections)
+    {
+        if (in.ratio == 1)
+        {
+            continue;
+        }
+        const scalar parcel = in.spec.diameter.largest();
+        if (width < minParcels*parcel)
+        {
+            WarningInFunction
+                << what << " " << name << " is " << width << " m across, "
+                << width/parcel << " parcel diameters of injection " << in.name
+                << " (l = " << in.ratio << ", parcels of " << parcel << " m): below "
+                << minParcels << " the coarse-grained flow through it deviates from"
+                << " the particles' (doc/coarse_graining.md gives the measured"
+                << " error against the number of parcels across)" << endl;
+        }
+    }
+}

@@ -4,6 +4,7 @@
 #include "dem/bridge/liquid.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace
 {
@@ -170,6 +171,19 @@ namespace
         return dem::SizeDistribution();
     }
 
+    //- coarseGraining { ratio l; } in dict (1 without it): a parcel of l
+    //  times the particles' diameter stands for l^3 of them
+    scalar readCoarseGraining(const dictionary& dict)
+    {
+        if (!dict.found("coarseGraining"))
+        {
+            return 1;
+        }
+        const dictionary& cg = dict.subDict("coarseGraining");
+        checkKeywords(cg, {"ratio"});
+        return getInRange(cg, "ratio", 1, 100);
+    }
+
     dem::PairProperties readPair(const dictionary& dict)
     {
         checkKeywords
@@ -288,6 +302,56 @@ Foam::label Foam::wetDEM::getLabelInRange
 }
 
 
+Foam::label Foam::wetDEM::coarseGrainedMaterial
+(
+    demSetup& s,
+    label material,
+    scalar ratio
+)
+{
+    const dem::Material& m = s.materials[material];
+    if (ratio == m.coarseGraining)
+    {
+        return material;
+    }
+    // the material of the parcels: the particles' with the ratio, and every
+    // pair of the particles' material given for it too
+    std::ostringstream name;
+    name << m.name << "_l" << ratio;
+    const int found = s.materials.find(name.str());
+    if (found >= 0)
+    {
+        return found;
+    }
+    dem::Material parcel(m);
+    parcel.name = name.str();
+    parcel.coarseGraining = ratio;
+    const label n = s.materials.size();
+    const label c = s.materials.add(parcel);
+    List<bool> given((n + 1)*(n + 1), false);
+    for (label a = 0; a < n; ++a)
+    {
+        for (label b = 0; b < n; ++b)
+        {
+            given[a*(n + 1) + b] = s.pairGiven[a*n + b];
+        }
+    }
+    for (label b = 0; b < n; ++b)
+    {
+        s.materials.setPair(c, b, s.materials.pair(material, b));
+        given[c*(n + 1) + b] = given[b*(n + 1) + c] = s.pairGiven[material*n + b];
+    }
+    s.materials.setPair(c, c, s.materials.pair(material, material));
+    given[c*(n + 1) + c] = s.pairGiven[material*n + material];
+    s.pairGiven.transfer(given);
+    s.config.wet.materialContactAngle.push_back
+    (
+        s.config.wet.materialContactAngle[material]
+    );
+    return c;
+}
+
+
 Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
 (
     const dictionary& dict,
@@ -346,7 +410,7 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
                 << " must be a dictionary { E; nu; rho; }" << exit(FatalIOError);
         }
         const dictionary& m = e.dict();
-        checkKeywords(m, {"E", "nu", "rho", "rigid", "contactAngle"});
+        checkKeywords(m, {"E", "nu", "rho", "rigid", "contactAngle", "coarseGraining"});
         dem::Material mat;
         mat.name = e.keyword();
         mat.rigid = m.getOrDefault<bool>("rigid", false);
@@ -357,6 +421,7 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         // libDEM's range, [0, 0.5) (MaterialTable::add)
         mat.poissonRatio = getInRange(m, "nu", 0, 0.4999);
         mat.density = getInRange(m, "rho", 1e-3, 1e5);
+        mat.coarseGraining = readCoarseGraining(m);
         const scalar noAngle = -1;
         const scalar angle = getInRange(m, "contactAngle", 0, 89, &noAngle);
         // [deg] in the input, [rad] in libDEM; < 0: the liquid's contactAngle
@@ -537,7 +602,7 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
                 d,
                 {
                     "material", "diameter", "count", "region", "mode", "rate",
-                    "start", "velocity", "tag", "seed", "maxAttempts"
+                    "start", "velocity", "tag", "seed", "maxAttempts", "coarseGraining"
                 }
             );
             demInjection in;
@@ -566,6 +631,23 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
             // random trial positions per particle before the region counts as full
             const label attempts = sp.maxAttempts;
             sp.maxAttempts = getLabelInRange(d, "maxAttempts", 1, 10000000, &attempts);
+            // coarse graining: count, rate and diameter are the particles' (the
+            // scene as it is); the injection places count/l^3 parcels of l x
+            // their diameter (the same solid volume and mass), at rate/l^3
+            in.particles = sp.count;
+            in.particleDiameter = sp.diameter;
+            if (d.found("coarseGraining"))
+            {
+                sp.material = coarseGrainedMaterial(s, sp.material, readCoarseGraining(d));
+            }
+            in.ratio = s.materials[sp.material].coarseGraining;
+            if (in.ratio != 1)
+            {
+                const scalar l3 = pow3(in.ratio);
+                sp.count = max(label(1), label(std::lround(sp.count/l3)));
+                sp.rate /= l3;
+                sp.diameter = sp.diameter.scaled(in.ratio);
+            }
             if (s.materials[sp.material].rigid)
             {
                 FatalIOErrorInFunction(d)
@@ -819,7 +901,13 @@ void Foam::wetDEM::reportDemSetup(const demSetup& s, Ostream& os)
         const dem::Material& m = s.materials[i];
         os  << "    material      " << m.name.c_str() << ": E " << m.youngsModulus
             << " Pa, nu " << m.poissonRatio << ", rho " << m.density << " kg/m3"
-            << (m.rigid ? ", rigid" : "") << nl;
+            << (m.rigid ? ", rigid" : "");
+        if (m.coarseGraining != 1)
+        {
+            os  << ", coarse graining: parcels of l = " << m.coarseGraining
+                << " (each " << pow3(m.coarseGraining) << " particles)";
+        }
+        os  << nl;
     }
     for (int a = 0; a < s.materials.size(); ++a)
     {
@@ -837,7 +925,14 @@ void Foam::wetDEM::reportDemSetup(const demSetup& s, Ostream& os)
         os  << "    injection     " << in.name << ": " << in.spec.count
             << " particles, d " << in.spec.diameter.smallest() << "-"
             << in.spec.diameter.largest() << " m, "
-            << (in.pack ? "pack" : "pour") << " from t = " << in.spec.start << nl;
+            << (in.pack ? "pack" : "pour") << " from t = " << in.spec.start;
+        if (in.ratio != 1)
+        {
+            os  << " - parcels of l = " << in.ratio << " for " << in.particles
+                << " particles of d " << in.particleDiameter.smallest() << "-"
+                << in.particleDiameter.largest() << " m";
+        }
+        os  << nl;
     }
     for (const demGate& g : s.gates)
     {

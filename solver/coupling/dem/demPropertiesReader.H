@@ -95,8 +95,15 @@ struct demStlWall
 struct demInjection
 {
     word name;
+    //- What libDEM inserts: with coarse graining the parcels (count/l^3 of
+    //  l x the particles' diameter)
     dem::InsertionSpec spec;
     bool pack;
+    //- The coarse graining ratio l of its material, and the particles it
+    //  stands for (count and diameters as given)
+    scalar ratio = 1;
+    label particles = 0;
+    dem::SizeDistribution particleDiameter;
 };
 
 //- The contact network above an outlet and its arch events
@@ -174,6 +181,10 @@ label getLabelInRange
     label hi,
     const label* deflt = nullptr
 );
+
+//- The material of the parcels of ratio l of a particle material (created,
+//  with the material's pairs, when it does not exist: "<name>_l<l>")
+label coarseGrainedMaterial(demSetup& s, label material, scalar ratio);
 
 //- Read demProperties into libDEM's config; gravity from constant/g
 demSetup readDemProperties(const dictionary& dict, const vector& g);

@@ -115,6 +115,13 @@ Foam::wetDEM::particleCoupling::particleCoupling
             << " is not valid. Valid drag laws are " << dragLawNames()
             << exit(FatalIOError);
     }
+    {
+        dem::MaterialTable& mats = cloud_.system().materials();
+        for (int m = 0; m < mats.size(); ++m)
+        {
+            coarseGraining_.push_back(mats[m].coarseGraining);
+        }
+    }
     const word k(dict.getOrDefault<word>("voidFraction", "centre"));
     if (k == "centre") kernel_ = kernelType::centre;
     else if (k == "divided") kernel_ = kernelType::divided;
@@ -484,7 +491,13 @@ void Foam::wetDEM::particleCoupling::update
         const vector Up(UAt(i));
         const scalar ep = epsAt(i);
         const vector u(P.v[i].x(), P.v[i].y(), P.v[i].z());
-        beta_[i] = drag_(2*P.radius[i], ep, mag(Up - u), rho_, mu_);
+        // a parcel (coarse graining l): l^3 times the drag of one particle of
+        // its l times smaller diameter at the parcel's slip and the local eps,
+        // the particle's Reynolds number (Radl & Sundaresan 2014, as
+        // CFDEMcoupling-PFM's drag scale); the pressure-gradient, viscous
+        // stress and virtual-mass forces act on the parcel's volume as they are
+        const scalar l = coarseGraining_[P.material[i]];
+        beta_[i] = l*l*l*drag_(2*P.radius[i]/l, ep, mag(Up - u), rho_, mu_);
         if (cellPoint())
         {
             epsAt_[i] = ep;

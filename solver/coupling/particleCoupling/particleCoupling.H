@@ -182,6 +182,9 @@ private:
 
     label floored_ = 0, flooredTotal_ = 0;
 
+    //- Each material's coarse graining ratio l (1: particles; see the drag)
+    std::vector<scalar> coarseGraining_;
+
     //- Explicit-drag stability at the last setParticleForces: the largest
     //  a = deltaT beta_i/m_i (Model B: beta_i/eps_i) and where it is
     struct dragStability
