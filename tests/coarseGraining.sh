@@ -2,7 +2,8 @@
 # Coarse graining in cases (libDEM's unit tests check each law's similarity):
 # - a settling parcel of l = 2 standing for 1 mm spheres settles at the 1 mm
 #   sphere's Schiller-Naumann terminal velocity within 2 % (its drag is l^3
-#   times the particle's at the particle's Reynolds number);
+#   times the particle's at the particle's Reynolds number), and a packed bed
+#   of such parcels has the pressure gradient of Ergun for 1 mm within 10 %;
 # - coarseGraining { ratio 1; } is the fine model bitwise;
 # - an injection of parcels places count/l^3 of l x the diameter, and the
 #   outlet fewer than 8 parcels across is warned about;
@@ -31,6 +32,20 @@ if grep -q "parcels of l = 2 for 1 particles of d 0.001" "$c/log.wetDEMFoam" \
     pass "a 2 mm parcel of 1 mm spheres settles at their terminal velocity: $(grep -m1 'terminal velocity \[m/s\]' "$work/sphere.validate" | sed 's/^.*PASS //' | cut -c1-120) (2 % asked)"
 else
     fail "the settling parcel (error ${err:-?} %)"; cat "$work/sphere.validate"
+fi
+
+# a packed bed of parcels (l = 2 of 1 mm): the pressure gradient in its core
+# against Ergun of the particles' diameter (packedBed's validate, 10 %)
+c="$work/packedBed"
+cp -r "$top/tutorials/packedBed" "$c"
+( cd "$c" && ./Allclean > /dev/null 2>&1 )
+sed -i 's/        count       5000;/        count       5000;\n        coarseGraining { ratio 2; }/' "$c/$P"
+( cd "$c" && ./Allrun > "$work/packedBed.log" 2>&1 )
+st=$?
+if [ $st = 0 ] && [ "$(grep -c 'PASS core' "$work/packedBed.log")" = 3 ]; then
+    pass "a packed bed of 625 parcels of 2 mm for 5000 particles of 1 mm against Ergun of 1 mm: $(grep 'PASS core' "$work/packedBed.log" | grep -oE 'error [0-9.]+ %' | tr '\n' ' ')(10 % asked)"
+else
+    fail "the packed bed of parcels (exit $st)"; grep -E 'PASS|FAIL' "$work/packedBed.log"
 fi
 
 # ratio 1: the fine model bitwise
