@@ -37,6 +37,7 @@ namespace {
 constexpr Index kPrefetch = 12;  // list pairs ahead
 constexpr Index kPrefetchWall = 12;  // near-wall particles ahead
 constexpr Index kPrefetchRows = 16;  // rows ahead: the row's own gather entry (see kPrefetchActive)
+constexpr Index kPrefetchRowStarts = 64;  // rows ahead: the contact candidates' row starts (ditto)
 
 // The dry laws whose touching contacts pass 3 evaluates lane by lane in one vectorised loop
 // (dryContactLanes): Hertz or linear normal force, incremental Hertz-Mindlin tangential
@@ -105,7 +106,6 @@ constexpr std::size_t kPrefetchHistoryFrom = std::size_t(1) << 20;  // bytes of 
 // median of 18-20): 160,000 static +7-8 %, discharge +4.5 %; 10,000 and 20,000 within +-1 %.
 constexpr Index kPrefetchActive = 64;      // candidate pairs ahead
 constexpr Index kPrefetchCandidates = 160;  // candidate pairs ahead
-constexpr Index kPrefetchRowStarts = 64;    // rows ahead
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
 DEM_INLINE void rowLanes(PairBatch& b, [[maybe_unused]] PairBatch& bb, const HotParticle* HP, const Index* nbr,
                          [[maybe_unused]] const Index* lpos, std::uint8_t* act, double* hist, bool prefetchHist,
@@ -799,7 +799,10 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
 #if DEM_ROW_LANES
     [[maybe_unused]] const bool prefetchHist = s.hist.size() * sizeof(double) >= kPrefetchHistoryFrom;
     [[maybe_unused]] const Index prefetchLanes = N >= kPrefetchLanesFarFrom ? kPrefetchLanesFar : kPrefetchLanes;
-    if (s.cand.on && s.cand.start.size() == p.size() + 1) {  // the contact candidates' rows
+#endif
+    // the contact candidates' rows (contact_candidates.cpp): the pairs that can touch, in the list's
+    // order, so the same kept pairs in the same order as the whole rows (the same bits)
+    if (s.cand.on && s.cand.start.size() == p.size() + 1) {
         const Index* cs = s.cand.start.data();
         const Index* cj = s.cand.j.data();
         const Index* ck = s.cand.k.data();
@@ -809,34 +812,19 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
             if (i + front < N) prefetchFront(HP, F, T, i + front);
             if (i + kPrefetchRowStarts <= N) __builtin_prefetch(cs + i + kPrefetchRowStarts);
-            if (cs[i] != cs[i + 1])
-                rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, prefetchLanes, i,
-                                              cs[i], cs[i + 1], cEnd, F, T, processT, processB);
-        }
-    } else
-#endif
-#if !DEM_ROW_LANES
-    // the contact candidates' rows (contact_candidates.cpp): the pairs that can touch, in the
-    // list's order, so the same kept pairs in the same order as the whole rows (the same bits)
-    if (s.cand.on && s.cand.start.size() == p.size() + 1) {
-        const Index* cs = s.cand.start.data();
-        const Index* cj = s.cand.j.data();
-        const Index* ck = s.cand.k.data();
-        const Index cEnd = cs[N];
-#pragma omp for schedule(static) nowait
-        for (Index i = 0; i < N; ++i) {
-            const Index qb = cs[i], qe = cs[i + 1];
-            if (i + kPrefetchRows < N) prefetchRowEntry(HP, i + kPrefetchRows);
-            if (i + front < N) prefetchFront(HP, F, T, i + front);
-            if (qb == qe) continue;
+            if (cs[i] == cs[i + 1]) continue;
+#if DEM_ROW_LANES
+            rowLanes<A::enabled, H, true>(batchT, batchB, HP, cj, ck, act, hist, prefetchHist, prefetchLanes, i, cs[i],
+                                          cs[i + 1], cEnd, F, T, processT, processB);
+#else
             const HotParticle& hi = HP[i];
-            for (Index q = qb; q < qe; ++q) {
+            for (Index q = cs[i]; q < cs[i + 1]; ++q) {
                 if (q + kPrefetch < cEnd) prefetchPartner(cj[q + kPrefetch]);
                 scalarPair(i, hi.x, hi.r, hi, cj[q], ck[q]);
             }
+#endif
         }
     } else
-#endif
 #pragma omp for schedule(static) nowait
     for (Index i = 0; i < N; ++i) {
         const Index kb = start[i], ke = start[i + 1];
