@@ -29,6 +29,7 @@ KNOBS = [  # knob, reference run, [(run, setting)]
     ("normal", "base", [("base", "Hertz"), ("linear", "linear")]),
     ("tangential", "base", [("base", "incremental"), ("mindlinDeresiewicz", "Mindlin-Deresiewicz")]),
     ("viscous", "base", [("base", "on"), ("viscousOff", "off")]),
+    ("coarseGraining", "base", [("base", "l = 1"), ("cg1.5", "l = 1.5"), ("cg2", "l = 2")]),
     ("capillary", "paperToroidal", [("paperToroidal", "toroidal (w 10 %)"), ("paperWillett", "Willett (w 10 %)")]),
 ]
 
