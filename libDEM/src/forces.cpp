@@ -42,15 +42,20 @@ constexpr Index kPrefetchRowStarts = 64;  // rows ahead: the contact candidates'
 // The dry laws whose touching contacts pass 3 evaluates lane by lane in one vectorised loop
 // (dryContactLanes): Hertz or linear normal force, incremental Hertz-Mindlin tangential
 // force, no rolling resistance, no adhesion - the common scene. Other laws take the slot path.
+// The lanes know the normal forces of NormalKind (Hertz, linear) only: a new normal slot takes the
+// slot path until the lanes learn it (doc/developer.md, "A contact slot").
+template <class Law>
+constexpr bool kLaneNormal = std::is_same_v<typename Law::Normal, NormalHertz> ||
+                             std::is_same_v<typename Law::Normal, NormalLinear>;
 template <class Law>
 constexpr bool kVectorPass3 = !Law::Adhesion::enabled && std::is_same_v<typename Law::Rolling, RollingNone> &&
-                              std::is_same_v<typename Law::Tangential, TangentialHertzMindlin>;
+                              std::is_same_v<typename Law::Tangential, TangentialHertzMindlin> && kLaneNormal<Law>;
 // The same dry part with a stateful adhesion slot (liquid bridges): the touching contacts take the
 // lanes for their dry force, and the slot's force of a bridge is added to the lane's result
 // (wetContactAtLane); bridged pairs beyond contact take the slot path.
 template <class Law>
 constexpr bool kWetLanes = Law::Adhesion::enabled && std::is_same_v<typename Law::Rolling, RollingNone> &&
-                           std::is_same_v<typename Law::Tangential, TangentialHertzMindlin>;
+                           std::is_same_v<typename Law::Tangential, TangentialHertzMindlin> && kLaneNormal<Law>;
 
 // The liquid-bridge slot on those lanes: the bridges of a batch of one pair of materials get their
 // force in one more lane pass (liquidBridgeLanes), touching or beyond contact.
