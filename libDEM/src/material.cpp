@@ -86,9 +86,16 @@ double hertzRestitution(double d, bool clip) {
     return 0.0;
 }
 
+// The largest damping the calibration searches, and the smallest restitution it reaches with it.
+constexpr double kMaxClippedDamping = 50.0;
+double smallestClippedRestitution() {
+    static const double e = hertzRestitution(kMaxClippedDamping, true);
+    return e;
+}
+
 double calibratedHertzDamping(double e) {
     if (e >= 1.0) return 0.0;
-    double lo = 0.0, hi = 50.0;  // e(d) decreases with d
+    double lo = 0.0, hi = kMaxClippedDamping;  // e(d) decreases with d
     for (int it = 0; it < 48; ++it) {
         const double mid = 0.5 * (lo + hi);
         if (hertzRestitution(mid, true) > e) lo = mid; else hi = mid;
@@ -142,6 +149,14 @@ std::vector<PairCoeffs> MaterialTable::derive(NormalKind normal) const {
                     // Tsuji et al. (1992) with the sqrt(5/6) of Antypov & Elliott (2011):
                     // c = -2 sqrt(5/6) beta sqrt(S m*) returns e exactly if the force may be attractive.
                     const double d = -2.0 * std::sqrt(5.0 / 6.0) * beta;
+                    // the clipped force cannot dissipate more than the damping the calibration
+                    // reaches: a smaller target would silently come out as that floor
+                    if (c.clipNormal && p.restitution < smallestClippedRestitution())
+                        throw InputError(who + ": restitution " + std::to_string(p.restitution) +
+                                         " is below " + std::to_string(smallestClippedRestitution()) +
+                                         ", the least a Hertz contact whose force is clipped at zero "
+                                         "(allowAttractiveDamping false) reaches; allow the attractive "
+                                         "damping or raise the restitution");
                     c.dampN = c.clipNormal ? calibratedHertzDamping(p.restitution) : d;
                     c.dampT = p.tangentialDamping ? d : 0.0;
                 } else {

@@ -196,3 +196,24 @@ TEST(ChungOoi, Test4_ObliqueImpactSweep) {
         EXPECT_TRUE(negativeBetween10and30) << tang;
     }
 }
+
+// With the force clipped at zero the calibration reaches restitutions down to a floor (its
+// largest damping); a target below it is refused, not silently delivered as the floor.
+TEST(ChungOoi, ClippedRestitutionBelowTheCalibratableFloorIsRefused) {
+    const double floor = smallestClippedRestitution();
+    EXPECT_GT(floor, 0.0);
+    EXPECT_LT(floor, 1e-2);
+    for (const double e : {0.5 * floor, 2.0 * floor}) {
+        SystemConfig cfg;
+        cfg.log = [](const std::string&) {};
+        System sys(cfg);
+        const int mat = sys.materials().add({"steel", 2.1e11, 0.3, 7800});
+        PairProperties pp;
+        pp.restitution = e;
+        pp.allowAttractiveDamping = false;
+        sys.materials().setDefaultPair(pp);
+        sys.addParticle(Vec3::Zero(), 1e-3, mat);
+        if (e < floor) EXPECT_THROW(sys.setup(), InputError) << "e " << e << " below the floor " << floor;
+        else EXPECT_NO_THROW(sys.setup()) << "e " << e;
+    }
+}

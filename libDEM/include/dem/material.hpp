@@ -118,6 +118,9 @@ double restitutionBeta(double e);
 // zero. The dimensionless impact ODE is velocity independent, so d depends on e
 // only; it is found by bisection on a numerical integration of that ODE.
 double calibratedHertzDamping(double e);
+// The smallest restitution that calibration reaches (its largest damping factor): a smaller one is
+// refused (InputError), not delivered as this floor.
+double smallestClippedRestitution();
 
 // Restitution of the Hertz + Tsuji damping ODE for a damping factor d (see
 // above), with or without clipping; used by the calibration and its test.
