@@ -78,6 +78,27 @@ inline void lanes(const PairBatch& b, DryLanes& L, int n, double dt, const Coef&
         bCn = W.t.cn;
         bCt = W.t.ct;
     }
+    // The tangential history into the current tangent plane (detail::rotateIntoPlane), in a loop
+    // of its own: its division and square root are a chain that the main loop's two others wait
+    // on, and in a short loop the core overlaps the chains of several iterations (a 4-wide build,
+    // AVX2, was bound by their latency in one loop).
+#pragma omp simd
+    for (int m = 0; m < n; ++m) {
+        const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
+        const double x0 = L.h0[m], y0 = L.h1[m], z0 = L.h2[m];
+        const double l2 = (x0 * x0 + y0 * y0) + z0 * z0;
+        const double sd = (x0 * nx + y0 * ny) + z0 * nz;
+        double px = x0 - sd * nx, py = y0 - sd * ny, pz = z0 - sd * nz;
+        const double p2 = (px * px + py * py) + pz * pz;
+        const double sc = std::sqrt(l2 / (p2 + kTiny));
+        px = p2 > 0.0 ? px * sc : px;
+        py = p2 > 0.0 ? py * sc : py;
+        pz = p2 > 0.0 ? pz * sc : pz;
+        const bool keep = l2 == 0.0;
+        L.h0[m] = keep ? x0 : px;
+        L.h1[m] = keep ? y0 : py;
+        L.h2[m] = keep ? z0 : pz;
+    }
 #pragma omp simd
     for (int m = 0; m < n; ++m) {
         const double nx = b.nx[m], ny = b.ny[m], nz = b.nz[m];
@@ -98,19 +119,8 @@ inline void lanes(const PairBatch& b, DryLanes& L, int n, double dt, const Coef&
         const double cnv = C.cn(m) + C.cnS(m) * ds;
         double fn = fe - cnv * vn;
         fn = (C.clip(m) & (fn < 0.0)) ? 0.0 : fn;
-        // tangential history into the current tangent plane (detail::rotateIntoPlane)
-        const double x0 = L.h0[m], y0 = L.h1[m], z0 = L.h2[m];
-        const double l2 = (x0 * x0 + y0 * y0) + z0 * z0;
-        const double sd = (x0 * nx + y0 * ny) + z0 * nz;
-        double px = x0 - sd * nx, py = y0 - sd * ny, pz = z0 - sd * nz;
-        const double p2 = (px * px + py * py) + pz * pz;
-        const double sc = std::sqrt(l2 / (p2 + kTiny));
-        px = p2 > 0.0 ? px * sc : px;
-        py = p2 > 0.0 ? py * sc : py;
-        pz = p2 > 0.0 ? pz * sc : pz;
-        const bool keep = l2 == 0.0;
-        // TangentialHertzMindlin::force
-        double xx = (keep ? x0 : px) + vtx * dt, xy = (keep ? y0 : py) + vty * dt, xz = (keep ? z0 : pz) + vtz * dt;
+        // TangentialHertzMindlin::force, from the history rotated above
+        double xx = L.h0[m] + vtx * dt, xy = L.h1[m] + vty * dt, xz = L.h2[m] + vtz * dt;
         double kt;
         if constexpr (K == NormalKind::Hertz) kt = C.kt(m) * a;  // 8 G* a, with 8 G* gathered
         else kt = C.kt(m);
