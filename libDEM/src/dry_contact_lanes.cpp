@@ -128,15 +128,17 @@ inline void lanes(const PairBatch& b, DryLanes& L, int n, double dt, const Coef&
         const double sx = -kt * xx, sy = -kt * xy, sz = -kt * xz;
         const double fs2 = (sx * sx + sy * sy) + sz * sz;
         const bool slide = fs2 > fc * fc;
-        const double r = fc / std::sqrt(fs2 + kTiny);
         const double ctv = C.ct(m) + C.ctS(m) * ds;
         double tx = sx - ctv * vtx, ty = sy - ctv * vty, tz = sz - ctv * vtz;
         const double f2 = (tx * tx + ty * ty) + tz * tz;
         const bool cap = f2 > fc * fc;
-        const double rc = fc / std::sqrt(f2 + kTiny);
-        tx = cap ? tx * rc : tx;
-        ty = cap ? ty * rc : ty;
-        tz = cap ? tz * rc : tz;
+        // Sliding scales the spring force to the Coulomb limit (r = fc / |s|), else a capped
+        // force is scaled (rc = fc / |t|): a lane uses one of the two, so one square root and
+        // one division serve both (the slot path's values where each is used).
+        const double r = fc / std::sqrt((slide ? fs2 : f2) + kTiny);
+        tx = cap ? tx * r : tx;
+        ty = cap ? ty * r : ty;
+        tz = cap ? tz * r : tz;
         tx = slide ? sx * r : tx;
         ty = slide ? sy * r : ty;
         tz = slide ? sz * r : tz;
@@ -188,7 +190,6 @@ inline void lanes(const PairBatch& b, DryLanes& L, int n, double dt, const Coef&
             L.tjy[m] = tjy;
             L.tjz[m] = tjz;
         }
-        L.ratio[m] = delta / std::min(L.ri[m], L.rj[m]);  // as the pair loop's overlap ratio
     }
 }
 

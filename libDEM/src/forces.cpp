@@ -655,7 +655,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                             nEv += W->formable(film[i], L.ri[m]) && W->formable(film[j], L.rj[m]);
                         }
                         ++nclL;
-                        mrL = std::max(mrL, L.ratio[m]);
+                        mrL = largerOverlapRatio(mrL, b.delta[m], std::min(L.ri[m], L.rj[m]));
                     }
                     if (pairEv) pairEv->insert(pairEv->end(), ev, ev + nEv);
                     close();
@@ -697,7 +697,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     TL[j] -= Vec3(L.tjx[m], L.tjy[m], L.tjz[m]);
                 }
                 ++nclL;
-                mrL = std::max(mrL, L.ratio[m]);
+                mrL = largerOverlapRatio(mrL, b.delta[m], std::min(L.ri[m], L.rj[m]));
             }
             close();
             return;
@@ -740,7 +740,7 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             }
             addPairForce(g, cf, ci, cj, FiL, TiL, FL[j], TL[j]);
             ++nclL;
-            mrL = std::max(mrL, g.delta / std::min(hi.r, hj.r));
+            mrL = largerOverlapRatio(mrL, g.delta, std::min(hi.r, hj.r));
         }
         close();
     };

@@ -5,6 +5,8 @@
 #include "dem/material.hpp"
 #include "dem/types.hpp"
 
+#include <algorithm>
+
 namespace dem {
 
 constexpr int kBatch = 64;
@@ -17,6 +19,14 @@ struct PairBatch {
     int n = 0;
 };
 
+// The largest overlap ratio delta / min(R_i, R_j) so far with one more contact's: the division
+// only where the ratio may exceed it. delta <= M rmin (1 - 2^-50), with the products rounded,
+// implies delta / rmin < M exactly, so the skipped division could not have raised the maximum:
+// the same value as max(M, delta / rmin) for every contact, at a multiplication for most.
+inline double largerOverlapRatio(double M, double delta, double rmin) {
+    return delta > M * rmin * (1.0 - 0x1p-50) ? std::max(M, delta / rmin) : M;
+}
+
 // Pass 3 of a vectorised law, per lane: what it reads (gathered) and what it writes.
 struct DryLanes {
     alignas(64) double vx[kBatch], vy[kBatch], vz[kBatch];        // v_i - v_j
@@ -27,7 +37,6 @@ struct DryLanes {
     alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch];        // force on i
     alignas(64) double tix[kBatch], tiy[kBatch], tiz[kBatch];     // torque on i
     alignas(64) double tjx[kBatch], tjy[kBatch], tjz[kBatch];     // subtracted from the torque on j
-    alignas(64) double ratio[kBatch];                             // overlap ratio delta / min(R_i, R_j)
 };
 
 // The liquid bridges of a batch's lanes (adhesion history: volume > 0, else no bridge), touching

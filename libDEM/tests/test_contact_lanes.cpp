@@ -132,7 +132,6 @@ void compareLanes(NormalKind kind, unsigned seed, bool clip) {
                 EXPECT_TRUE(sameBits(lanes[q], slot[q]))
                     << (V == &L ? "per-lane" : "uniform") << " lane " << m << " value " << q << ": " << lanes[q] << " vs " << slot[q];
             // the overlap ratio, as the slot path's pair loop computes it
-            EXPECT_TRUE(sameBits(V->ratio[m], b.delta[m] / std::min(V->ri[m], V->rj[m]))) << "ratio, lane " << m;
         }
     int sliding = 0;
     for (int m = 0; m < n; ++m) {
@@ -157,4 +156,22 @@ TEST(ContactLanes, ClippedNormalForceLanesEqualTheSlotPathBitwise) {
 
 TEST(ContactLanes, LinearLanesEqualTheSlotPathBitwise) {
     for (unsigned seed = 41; seed <= 60; ++seed) compareLanes<NormalLinear>(NormalKind::Linear, seed, false);
+}
+
+// largerOverlapRatio skips the division where it could not raise the maximum: bitwise the
+// max(M, delta / rmin) it replaces, also at the ties where delta / rmin rounds to M.
+TEST(ContactLanes, LargerOverlapRatioIsTheMaximumOfTheDivisions) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    long ties = 0;
+    for (int t = 0; t < 200000; ++t) {
+        const double rmin = 1e-4 + 1e-2 * u(rng);
+        const double M = t % 7 == 0 ? 0.0 : 0.2 * u(rng);
+        double delta = t % 3 == 0 ? 0.25 * rmin * u(rng) : M * rmin;  // a third near the tie
+        for (int s = t % 5; s > 0; --s) delta = std::nextafter(delta, t % 2 ? 1.0 : 0.0);
+        const double expected = std::max(M, delta / rmin);
+        ties += delta / rmin == M;
+        EXPECT_TRUE(sameBits(largerOverlapRatio(M, delta, rmin), expected)) << M << " " << delta << " " << rmin;
+    }
+    EXPECT_GT(ties, 1000);  // the ties were reached
 }
