@@ -137,7 +137,7 @@ struct System::State {
     // (half the skin near a wall, the skin or the clearance elsewhere)
     std::vector<double> wallSlack;
     // per particle at the last list build: 1 if it took the wall reach of liquid bridges (it held a
-    // wall bridge, or no old list), 0 if not (neighbor.cpp, step 6); checkpointed, so that the
+    // wall bridge, or no old list), 0 if not (neighbour.cpp, wallReaches); checkpointed, so that the
     // restored build takes the same near set and slack
     std::vector<std::uint8_t> wallReachTaken;
     long buildsAvoided = 0;                       // steps past half the skin without a build
@@ -315,11 +315,11 @@ void wetWallDeactivated(System::State& s, int wall);  // its bridges rupture (li
 void wetUpdateRange(System::State& s, double pairReach, double wallReach);
 void wetFilmOfNewParticle(System::State& s, Index i);
 
-// Neighbour list build with history transfer (neighbor.cpp).
+// Neighbour list build with history transfer (neighbour.cpp).
 void buildNeighbourList(System::State& s);
 // restoring: the list of a checkpoint's last build, from s.x0, without sorting, removing or
 // counting a build; bridged: the checkpoint's pairs that hold a liquid bridge (row particle's id,
-// partner's id), listed again as the build being repeated listed them (see neighbor.cpp).
+// partner's id), listed again as the build being repeated listed them (see neighbour.cpp).
 void buildNeighbourListImpl(System::State& s, bool restoring,
                             const std::vector<std::pair<GlobalId, GlobalId>>* bridged = nullptr);
 // Whether the list is still exact after a particle moved more than half the skin: the relative
