@@ -406,10 +406,185 @@ inline int secondHalfKick(Vec3* V, Vec3* W, const Vec3* X, const Vec3* F, const 
 // (~40 MB), beyond the last-level cache of the machines measured (32 MB).
 constexpr Index kStreamHotFrom = 65536;
 
+namespace {
+
+// What the kick-and-drift loop measured
+struct DriftBounds {
+    bool sameList = false;    // the arrays are those of the list's build (x0 is theirs)
+    bool candidates = false;  // contact candidates in use and built for these arrays
+    double maxd2 = 0.0;       // largest squared displacement since the list's build
+    double maxc2 = 0.0;       // ... of a slow particle since the candidates' build
+    int badKick = 0;          // particles NaN/Inf after the deferred second half kick
+};
+
+// Velocity Verlet (the paper's eqs. 7-8): the previous step's deferred second half kick (kick2),
+// this step's first half kick and the drift, in one pass over the particle arrays. The pass also
+// fills the force pass's gather array and, on one thread, starts the forces from gravity and the
+// external force (the force pass skips both unless a list build came in between: State::hotFresh,
+// forceInit).
+DriftBounds kickAndDrift(System::State& s, bool kick2, double dt, double hdt) {
+    Particles& p = s.p;
+    const Index N = static_cast<Index>(p.size());
+    const int nt = s.nThreads;
+    double maxd2 = 0.0;
+    const bool sameList = s.x0.size() == p.size();
+    HotParticle* hot = s.hot.size() == p.size() ? s.hot.data() : nullptr;
+    const bool initForce = nt == 1;
+    const Vec3 grav = s.cfg.gravity;
+    // contact candidates in use: the largest displacement of a slow particle since their build
+    const bool cand = s.cand.on && s.cand.x.size() == p.size();
+    const Vec3* xc = s.cand.x.data();
+    const std::uint8_t* mobile = s.cand.mobile.data();
+    double maxc2 = 0.0;
+    // the arrays as raw pointers, private to each thread: through the vectors the loop reloaded
+    // every array's address after each store
+    Vec3* X = p.x.data();
+    Vec3* V = p.v.data();
+    Vec3* W = p.omega.data();
+    Vec3* F = p.f.data();
+    Vec3* T = p.torque.data();
+    const Vec3* X0 = sameList ? s.x0.data() : nullptr;
+    const Vec3* FE = p.fExt.data();
+    const Vec3* TE = p.torqueExt.data();
+    const double* M = p.mass.data();
+    const double* IM = p.invMass.data();
+    const double* II = p.invInertia.data();
+    const HotSource src(p);
+    int badKick = 0;
+#if defined(__AVX512F__)
+    const bool streamHotEntries = hot && N >= kStreamHotFrom;
+#endif
+#pragma omp parallel num_threads(nt) reduction(max : maxd2, maxc2) reduction(+ : badKick) \
+    firstprivate(X, V, W, F, T, X0, FE, TE, M, IM, II, xc, mobile, hot, src)
+    {
+#pragma omp for schedule(static) nowait
+        for (Index i = 0; i < N; ++i) {
+            if (kick2) badKick += secondHalfKick(V, W, X, F, T, IM, II, hdt, i);
+            V[i] += (hdt * IM[i]) * F[i];
+            W[i] += (hdt * II[i]) * T[i];
+            X[i] += dt * V[i];
+            if (sameList) maxd2 = std::max(maxd2, (X[i] - X0[i]).squaredNorm());
+            if (cand) maxc2 = std::max(maxc2, mobile[i] ? 0.0 : (X[i] - xc[i]).squaredNorm());
+            if (hot) {
+#if defined(__AVX512F__)
+                if (streamHotEntries) streamHot(hot[i], src, i);
+                else
+#endif
+                    fillHot(hot[i], src, i);
+            }
+            if (initForce) {
+                F[i] = M[i] * grav + FE[i];
+                T[i] = TE[i];
+            }
+        }
+#if defined(__AVX512F__)
+        if (streamHotEntries) _mm_sfence();  // this thread's streamed entries, before the force pass reads them
+#endif
+    }
+    s.hotFresh = hot != nullptr;
+    s.forceInit = initForce;
+    return DriftBounds{sameList, cand, maxd2, maxc2, badKick};
+}
+
+// The contact candidates expire when a slow particle moved half their reach since their build
+void expireContactCandidates(System::State& s, const DriftBounds& drift) {
+    if (drift.candidates) {
+        ++s.cand.stepsSinceBuild;
+        // a margin of 1e-3 for the round-off of the bound (contact_candidates.cpp)
+        const double half = 0.4995 * s.cand.reach;
+        if (!(drift.maxc2 < half * half)) s.cand.expired = true;
+    } else if (s.cand.on) {
+        s.cand.expired = true;  // particles appended: the candidates no longer match the arrays
+    }
+}
+
+// Moves the walls by a step; a wall switched on or off asks for a list build, and the fastest
+// active wall's travel counts towards the next one
+void advanceWalls(System::State& s, double dt) {
+    s.walls.advance(dt);
+    double vw = 0.0;
+    if (static_cast<int>(s.wallActive.size()) != s.walls.size()) {
+        s.wallActive.resize(s.walls.size(), 2);
+        s.needRebuild = true;
+    }
+    for (int w = 0; w < s.walls.size(); ++w) {
+        const bool a = s.walls.active(w);
+        if (a) vw = std::max(vw, s.walls.velocity(w).norm());
+        if (s.wallActive[w] != static_cast<std::uint8_t>(a)) {
+            s.wallActive[w] = a;
+            s.needRebuild = true;
+        }
+    }
+    s.wallDisp += vw * dt;
+}
+
+// A particle that enters an outlet is recorded now and dropped from the arrays at the next list
+// build (it falls freely below the outlet meanwhile), so outflow does not force a rebuild every
+// few steps
+void recordOutletEntries(System::State& s, double dt) {
+    const Particles& p = s.p;
+    const Index N = static_cast<Index>(p.size());
+    if (s.leaving.size() != p.size()) s.leaving.resize(p.size(), 0);  // appended particles only
+    // a centre outside an outlet's bounding box is not in it: the exact test only inside
+    const std::size_t nOut = s.outlets.size();
+    Vec3 blo[4], bhi[4];
+    for (std::size_t o = 0; o < std::min<std::size_t>(nOut, 4); ++o) {
+        s.outlets[o].bounds(blo[o], bhi[o]);
+        const Vec3 pad = Vec3::Constant(1e-9 * (1.0 + (bhi[o] - blo[o]).norm()));  // round-off of bounds()
+        blo[o] -= pad;
+        bhi[o] += pad;
+    }
+    auto inBox = [&](std::size_t o, const Vec3& x) {
+        return o >= 4 || ((x.array() >= blo[o].array()).all() && (x.array() <= bhi[o].array()).all());
+    };
+    for (Index i = 0; i < N; ++i) {
+        if (s.leaving[i]) continue;
+        for (std::size_t o = 0; o < nOut; ++o)
+            if (inBox(o, p.x[i]) && s.outlets[o].contains(p.x[i])) {
+                s.outletLog.push_back(OutletRecord{s.time + dt, p.id[i], p.mass[i], 2.0 * p.radius[i], static_cast<int>(o)});
+                s.toRemove.push_back(p.id[i]);
+                s.leaving[i] = 1;
+                break;
+            }
+    }
+}
+
+// The contact forces of the step: a wet law in a scene without liquid (w = 0, or every film below
+// the formation threshold, and no bridge) runs the dry law's pass, the wet law's results at the
+// dry cost
+void contactForces(System::State& s) {
+    if (s.wet && s.kernel->forcesWithoutLiquid && s.cfg.dryPassWithoutLiquid && wetSceneHoldsNoLiquid(s)) {
+        s.wet->rt.liquid = s.p.liquid.data();  // (as the wet pass sets it for the serial pass)
+        for (auto& e : s.wet->pairEvents) e.clear();
+        for (auto& e : s.wet->wallEvents) e.clear();
+        s.kernel->forcesWithoutLiquid(s);
+    } else {
+        s.kernel->forces(s);
+    }
+}
+
+// The second half kick of every particle, on nt threads; returns how many are NaN/Inf after it
+int secondHalfKicks(System::State& s, double hdt, int nt) {
+    Particles& p = s.p;
+    const Index N = static_cast<Index>(p.size());
+    Vec3* X = p.x.data();
+    Vec3* V = p.v.data();
+    Vec3* W = p.omega.data();
+    Vec3* F = p.f.data();
+    Vec3* T = p.torque.data();
+    const double* IM = p.invMass.data();
+    const double* II = p.invInertia.data();
+    int bad = 0;
+#pragma omp parallel for num_threads(nt) schedule(static) reduction(+ : bad) firstprivate(X, V, W, F, T, IM, II)
+    for (Index i = 0; i < N; ++i) bad += secondHalfKick(V, W, X, F, T, IM, II, hdt, i);
+    return bad;
+}
+
+}  // namespace
+
 void System::step(long n) {
     State& s = *s_;
     if (!s.isSetup) setup();
-    Particles& p = s.p;
     // The second half kick of step k and the first of step k + 1 use the same forces, so within
     // one call the first is deferred into the next step's kick-and-drift loop: one pass over the
     // particle arrays less per step, the same operations in the same order (the same bits). Not
@@ -421,157 +596,24 @@ void System::step(long n) {
         if (!s.inserters.empty()) runInserters(*this, s);
         const double dt = s.dt;
         const double hdt = 0.5 * dt;
-        const Index N = static_cast<Index>(p.size());
-        const int nt = s.nThreads;
-        double maxd2 = 0.0;
-        const bool sameList = s.x0.size() == p.size();
-        // the drift also fills the force pass's gather array and, on one thread, starts the
-        // forces from gravity and the external force (the force pass skips both unless a list
-        // build came in between: State::hotFresh, forceInit)
-        HotParticle* hot = s.hot.size() == p.size() ? s.hot.data() : nullptr;
-        const bool initForce = nt == 1;
-        const Vec3 grav = s.cfg.gravity;
-        // contact candidates in use: the largest displacement of a slow particle since their build
-        const bool cand = s.cand.on && s.cand.x.size() == p.size();
-        const Vec3* xc = s.cand.x.data();
-        const std::uint8_t* mobile = s.cand.mobile.data();
-        double maxc2 = 0.0;
-        // the arrays as raw pointers, private to each thread: through the vectors the loop reloaded
-        // every array's address after each store
-        Vec3* X = p.x.data();
-        Vec3* V = p.v.data();
-        Vec3* W = p.omega.data();
-        Vec3* F = p.f.data();
-        Vec3* T = p.torque.data();
-        const Vec3* X0 = sameList ? s.x0.data() : nullptr;
-        const Vec3* FE = p.fExt.data();
-        const Vec3* TE = p.torqueExt.data();
-        const double* M = p.mass.data();
-        const double* IM = p.invMass.data();
-        const double* II = p.invInertia.data();
-        const HotSource src(p);
-        const bool kick2 = kickDeferred;  // the previous step's second half kick comes first
-        int badKick = 0;
-#if defined(__AVX512F__)
-        const bool streamHotEntries = hot && N >= kStreamHotFrom;
-#endif
-        // velocity Verlet (the paper's eqs. 7-8): half kick, drift
-#pragma omp parallel num_threads(nt) reduction(max : maxd2, maxc2) reduction(+ : badKick) \
-    firstprivate(X, V, W, F, T, X0, FE, TE, M, IM, II, xc, mobile, hot, src)
-        {
-#pragma omp for schedule(static) nowait
-            for (Index i = 0; i < N; ++i) {
-                if (kick2) badKick += secondHalfKick(V, W, X, F, T, IM, II, hdt, i);
-                V[i] += (hdt * IM[i]) * F[i];
-                W[i] += (hdt * II[i]) * T[i];
-                X[i] += dt * V[i];
-                if (sameList) maxd2 = std::max(maxd2, (X[i] - X0[i]).squaredNorm());
-                if (cand) maxc2 = std::max(maxc2, mobile[i] ? 0.0 : (X[i] - xc[i]).squaredNorm());
-                if (hot) {
-#if defined(__AVX512F__)
-                    if (streamHotEntries) streamHot(hot[i], src, i);
-                    else
-#endif
-                        fillHot(hot[i], src, i);
-                }
-                if (initForce) {
-                    F[i] = M[i] * grav + FE[i];
-                    T[i] = TE[i];
-                }
-            }
-#if defined(__AVX512F__)
-            if (streamHotEntries) _mm_sfence();  // this thread's streamed entries, before the force pass reads them
-#endif
-        }
-        s.hotFresh = hot != nullptr;
-        s.forceInit = initForce;
-        if (badKick) guard(s, true);
-        if (cand) {
-            ++s.cand.stepsSinceBuild;
-            // a margin of 1e-3 for the round-off of the bound (contact_candidates.cpp)
-            const double half = 0.4995 * s.cand.reach;
-            if (!(maxc2 < half * half)) s.cand.expired = true;
-        } else if (s.cand.on) {
-            s.cand.expired = true;  // particles appended: the candidates no longer match the arrays
-        }
-        if (s.walls.size() > 0) {
-            s.walls.advance(dt);
-            double vw = 0.0;
-            if (static_cast<int>(s.wallActive.size()) != s.walls.size()) {
-                s.wallActive.resize(s.walls.size(), 2);
-                s.needRebuild = true;
-            }
-            for (int w = 0; w < s.walls.size(); ++w) {
-                const bool a = s.walls.active(w);
-                if (a) vw = std::max(vw, s.walls.velocity(w).norm());
-                if (s.wallActive[w] != static_cast<std::uint8_t>(a)) {
-                    s.wallActive[w] = a;
-                    s.needRebuild = true;
-                }
-            }
-            s.wallDisp += vw * dt;
-        }
-        if (!s.outlets.empty()) {
-            // a particle that enters an outlet is recorded now and dropped from the arrays at the
-            // next list build (it falls freely below the outlet meanwhile), so outflow does not
-            // force a rebuild every few steps
-            if (s.leaving.size() != p.size()) s.leaving.resize(p.size(), 0);  // appended particles only
-            // a centre outside an outlet's bounding box is not in it: the exact test only inside
-            const std::size_t nOut = s.outlets.size();
-            Vec3 blo[4], bhi[4];
-            for (std::size_t o = 0; o < std::min<std::size_t>(nOut, 4); ++o) {
-                s.outlets[o].bounds(blo[o], bhi[o]);
-                const Vec3 pad = Vec3::Constant(1e-9 * (1.0 + (bhi[o] - blo[o]).norm()));  // round-off of bounds()
-                blo[o] -= pad;
-                bhi[o] += pad;
-            }
-            auto inBox = [&](std::size_t o, const Vec3& x) {
-                return o >= 4 || ((x.array() >= blo[o].array()).all() && (x.array() <= bhi[o].array()).all());
-            };
-            for (Index i = 0; i < N; ++i) {
-                if (s.leaving[i]) continue;
-                for (std::size_t o = 0; o < nOut; ++o)
-                    if (inBox(o, p.x[i]) && s.outlets[o].contains(p.x[i])) {
-                        s.outletLog.push_back(OutletRecord{s.time + dt, p.id[i], p.mass[i], 2.0 * p.radius[i], static_cast<int>(o)});
-                        s.toRemove.push_back(p.id[i]);
-                        s.leaving[i] = 1;
-                        break;
-                    }
-            }
-        }
-        s.lastMaxDisp = sameList ? std::sqrt(maxd2) : 1e300;
+        const int nt = s.nThreads;  // the drift's (a list build may change s.nThreads)
+        const DriftBounds drift = kickAndDrift(s, kickDeferred, dt, hdt);
+        if (drift.badKick) guard(s, true);
+        expireContactCandidates(s, drift);
+        if (s.walls.size() > 0) advanceWalls(s, dt);
+        if (!s.outlets.empty()) recordOutletEntries(s, dt);
+        s.lastMaxDisp = drift.sameList ? std::sqrt(drift.maxd2) : 1e300;
         // wet: particles about to leave rupture their bridges and take their film along
         if (s.wet && s.toRemove.size() > s.wet->detached) wetDetachRemoved(s);
         if (s.needRebuild || (s.lastMaxDisp + s.wallDisp > 0.5 * s.skin && !listStillValid(s))) buildNeighbourList(s);
         if (s.wet && s.toRemove.empty()) s.wet->detached = 0;
-        if (s.wet && s.kernel->forcesWithoutLiquid && s.cfg.dryPassWithoutLiquid && wetSceneHoldsNoLiquid(s)) {
-            // a wet law in a scene without liquid (w = 0, or every film below the formation
-            // threshold, and no bridge): the dry law's pass, the wet law's results at the dry cost
-            s.wet->rt.liquid = p.liquid.data();  // (as the wet pass sets it for the serial pass)
-            for (auto& e : s.wet->pairEvents) e.clear();
-            for (auto& e : s.wet->wallEvents) e.clear();
-            s.kernel->forcesWithoutLiquid(s);
-        } else {
-            s.kernel->forces(s);
-        }
+        contactForces(s);
         if (s.wet) wetPostForces(s);  // bridge formation and rupture, serial, in list order
         // second half kick, deferred into the next step's first loop when it may be
         const bool insertersDone = std::all_of(s.inserters.begin(), s.inserters.end(),
                                                [](const InserterState& ins) { return ins.done; });
         kickDeferred = it + 1 < n && insertersDone && !(s.maxOverlapRatio > s.cfg.maxOverlapRatio);
-        int bad = 0;
-        if (!kickDeferred) {
-            const Index N2 = static_cast<Index>(p.size());
-            X = p.x.data();  // the list build may have reordered or resized the arrays
-            V = p.v.data();
-            W = p.omega.data();
-            F = p.f.data();
-            T = p.torque.data();
-            IM = p.invMass.data();
-            II = p.invInertia.data();
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(+ : bad) firstprivate(X, V, W, F, T, IM, II)
-            for (Index i = 0; i < N2; ++i) bad += secondHalfKick(V, W, X, F, T, IM, II, hdt, i);
-        }
+        const int bad = kickDeferred ? 0 : secondHalfKicks(s, hdt, nt);
         s.time += dt;
         ++s.step;
         if (!kickDeferred && (bad || s.maxOverlapRatio > s.cfg.maxOverlapRatio)) guard(s, bad > 0);
