@@ -1,5 +1,6 @@
 // The force pass: one templated loop per contact law (slot combination),
-// instantiated from the model lists and chosen once at set-up.
+// instantiated from the model lists and chosen once at set-up. The pair loop is here, the
+// particle-wall loop in wall_contact_kernel.hpp, the contact network in contact_network_kernel.hpp.
 //
 // Determinism: the pair loop runs over the half list with a static schedule;
 // with one thread forces go straight into the particle arrays, with T threads
@@ -10,6 +11,7 @@
 #include "dem/contact/model_list.hpp"
 #include "pair_batch.hpp"
 #include "state.hpp"
+#include "wall_contact_kernel.hpp"
 
 #include <immintrin.h>
 #include <omp.h>
@@ -35,7 +37,6 @@ namespace {
 // are accumulated in the same order (F[j] at once, F[i] at the end of its row), so the results
 // are bitwise the same.
 constexpr Index kPrefetch = 12;  // list pairs ahead
-constexpr Index kPrefetchWall = 12;  // near-wall particles ahead
 constexpr Index kPrefetchRows = 16;  // rows ahead: the row's own gather entry (see kPrefetchActive)
 constexpr Index kPrefetchRowStarts = 64;  // rows ahead: the contact candidates' row starts (ditto)
 
@@ -581,17 +582,17 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                     }
                 }
             }
-            if (bridgesInDry) {
-                // (done above)
-            } else if (needDry && uniform) {
-                dryContactLanesUniform<NL::kind>(b, L, n, dt, C[type0]);
-            } else if (needDry) {
-                for (int m = 0; m < n; ++m) setLaneCoefficients<NL::kind>(L, m, C[pairType[m]]);
-                if constexpr (A::enabled) {
-                    if (slotFriction)  // else setLaneCoefficients gave each lane its pair's mu
-                        for (int m = 0; m < n; ++m) L.mu[m] = laneMu[m];
+            if (needDry && !bridgesInDry) {
+                if (uniform) {
+                    dryContactLanesUniform<NL::kind>(b, L, n, dt, C[type0]);
+                } else {
+                    for (int m = 0; m < n; ++m) setLaneCoefficients<NL::kind>(L, m, C[pairType[m]]);
+                    if constexpr (A::enabled) {
+                        if (slotFriction)  // else setLaneCoefficients gave each lane its pair's mu
+                            for (int m = 0; m < n; ++m) L.mu[m] = laneMu[m];
+                    }
+                    dryContactLanes<NL::kind>(b, L, n, dt);
                 }
-                dryContactLanes<NL::kind>(b, L, n, dt);
             }
             if constexpr (kBridgeLanes<Law>) {
                 if (bridgeLanes && !bridgesInDry)
@@ -666,14 +667,11 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
                 const Index i = b.i[m], j = b.j[m], k = b.k[m];
                 switchRow(FL, TL, rowL, FiL, TiL, i);
                 // (a wet batch whose bridges took the lanes was accumulated above)
-                if constexpr (A::enabled) {
-                    if (!(b.delta[m] > 0.0)) {  // a bridge beyond contact (or d rounded up to R_i + R_j)
-                        bridgedBeyondContact(m, FiL, TiL);
-                        continue;
-                    }
-                }
-                if (!(b.delta[m] > 0.0)) {  // d rounded up to R_i + R_j: not touching (as evaluate)
-                    releasePair<H>(actL, histL, k);
+                if (!(b.delta[m] > 0.0)) {
+                    // wet: a bridge beyond contact (or d rounded up to R_i + R_j); dry: d rounded up to R_i + R_j,
+                    // not touching (as evaluate)
+                    if constexpr (A::enabled) bridgedBeyondContact(m, FiL, TiL);
+                    else releasePair<H>(actL, histL, k);
                     continue;
                 }
                 double* h = histL + static_cast<std::ptrdiff_t>(k) * H;
@@ -710,14 +708,11 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             const HotParticle& hj = HP[j];
             ContactGeometry g;
             g.delta = b.delta[m];
-            if constexpr (A::enabled) {
-                if (!(g.delta > 0.0)) {  // a bridge beyond contact (or d rounded up to R_i + R_j)
-                    bridgedBeyondContact(m, FiL, TiL);
-                    continue;
-                }
-            }
-            if (!(g.delta > 0.0)) {  // d rounded up to R_i + R_j: not touching (as evaluate)
-                releasePair<H>(actL, histL, k);
+            if (!(g.delta > 0.0)) {
+                // wet: a bridge beyond contact (or d rounded up to R_i + R_j); dry: d rounded up to R_i + R_j,
+                // not touching (as evaluate)
+                if constexpr (A::enabled) bridgedBeyondContact(m, FiL, TiL);
+                else releasePair<H>(actL, histL, k);
                 continue;
             }
             g.n = Vec3(b.nx[m], b.ny[m], b.nz[m]);
@@ -856,43 +851,67 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
 #pragma omp barrier
 }
 
-template <class Law, int Stride = Law::historySize>
-void forcesKernel(System::State& s) {
-    using A = typename Law::Adhesion;
-    static_assert(Stride >= Law::historySize, "a contact's history fits in its stride");
-    constexpr int H = Stride;
-    constexpr int MW = System::State::maxWall;
+// This thread's force and torque sums for the force pass: on one thread the particles' own arrays,
+// started from gravity and the external loads unless the drift did that (State::forceInit); on
+// several, the thread's buffers from zero (sumThreadForces adds the loads)
+void startThreadForces(System::State& s, int t, Vec3*& F, Vec3*& T) {
+    Particles& p = s.p;
+    const Index N = static_cast<Index>(p.size());
+    if (s.nThreads == 1) {
+        F = p.f.data();
+        T = p.torque.data();
+        if (!s.forceInit) {
+            const Vec3 grav = s.cfg.gravity;
+            for (Index i = 0; i < N; ++i) {
+                F[i] = p.mass[i] * grav + p.fExt[i];
+                T[i] = p.torqueExt[i];
+            }
+        }
+    } else {
+        F = s.fBuf[t].data();
+        T = s.tBuf[t].data();
+        std::fill(F, F + N, Vec3::Zero());
+        std::fill(T, T + N, Vec3::Zero());
+    }
+}
+
+// Several threads: each particle's force is its loads plus the threads' sums in thread order (the
+// same bits for any schedule)
+void sumThreadForces(System::State& s) {
     Particles& p = s.p;
     const Index N = static_cast<Index>(p.size());
     const int nt = s.nThreads;
     const Vec3 grav = s.cfg.gravity;
-    const double dt = s.dt;
-    const int nMat = s.nMat;
-    const PairCoeffs* C = s.coeffs.data();
-    const Vec3* X = p.x.data();
-    const Vec3* V = p.v.data();
-    const Vec3* W = p.omega.data();
-    const double* R = p.radius.data();
-    const double* IM = p.invMass.data();
-    const double* II = p.invInertia.data();
-    const int* MAT = p.material.data();
+#pragma omp parallel for num_threads(nt) schedule(static)
+    for (Index i = 0; i < N; ++i) {
+        Vec3 f = p.mass[i] * grav + p.fExt[i];
+        Vec3 tq = p.torqueExt[i];
+        for (int t = 0; t < nt; ++t) {
+            f += s.fBuf[t][i];
+            tq += s.tBuf[t][i];
+        }
+        p.f[i] = f;
+        p.torque[i] = tq;
+    }
+}
+
+template <class Law, int Stride = Law::historySize>
+void forcesKernel(System::State& s) {
+    using A = typename Law::Adhesion;
+    static_assert(Stride >= Law::historySize, "a contact's history fits in its stride");
+    constexpr int MW = System::State::maxWall;
+    const int nt = s.nThreads;
     refreshHot(s);
     if (!s.cand.valid || s.cand.expired) buildContactCandidates(s);  // pass 1 scans them
-    const Index nNear = static_cast<Index>(s.wallNear.size());
     double maxRatio = 0.0;
     long nc = 0, nw = 0;
     int badWallMaterial = 0, wallOverflow = 0;
-    // a near particle is not queried while its clearance at the build exceeds its own travel since
-    // (the list may outlive a travel of half the skin elsewhere: listStillValid)
-    const Vec3* X0 = s.x0.size() == p.size() ? s.x0.data() : nullptr;
-    const double wallDisp = s.wallDisp;
     // adhesion slots with per-particle state (liquid bridges): their tables, and per-thread lists
     // of the contacts that need the serial pass after this one (formation, rupture)
     const void* user = s.adhesionData;
-    [[maybe_unused]] constexpr int HA = Law::historyT + Law::historyR;  // adhesion part of the history
     if constexpr (A::enabled) {
         if (s.wet) {
-            s.wet->rt.liquid = p.liquid.data();
+            s.wet->rt.liquid = s.p.liquid.data();
             user = &s.wet->rt;
             s.wet->pairEvents.resize(nt);
             s.wet->wallEvents.resize(nt);
@@ -916,217 +935,11 @@ void forcesKernel(System::State& s) {
         }
         Vec3* F;
         Vec3* T;
-        if (nt == 1) {
-            F = p.f.data();
-            T = p.torque.data();
-            if (!s.forceInit) {
-                for (Index i = 0; i < N; ++i) {
-                    F[i] = p.mass[i] * grav + p.fExt[i];
-                    T[i] = p.torqueExt[i];
-                }
-            }
-        } else {
-            F = s.fBuf[t].data();
-            T = s.tBuf[t].data();
-            std::fill(F, F + N, Vec3::Zero());
-            std::fill(T, T + N, Vec3::Zero());
-        }
-
-        // particle-particle
+        startThreadForces(s, t, F, T);
         pairLoopBatched<Law, Stride>(s, F, T, nc, maxRatio, user, pairEv);
-
-        // particle-wall: the wall is body j with infinite radius and mass
-        std::vector<WallContactPoint>& buf = s.qBuf[t];
-#pragma omp for schedule(static)
-        for (Index q = 0; q < nNear; ++q) {
-            const Index i = s.wallNear[q];
-            // the near particles are a sparse subset spread over the arrays (every layer of a
-            // tall bed has its wall): fetch the lines the skip test and the contact read a few
-            // particles ahead (the hardware prefetchers do not follow this stride)
-            if (q + kPrefetchWall < nNear) {
-                const Index ip = s.wallNear[q + kPrefetchWall];
-                __builtin_prefetch(&X[ip]);
-                if (X0) __builtin_prefetch(&X0[ip]);
-                __builtin_prefetch(&V[ip]);
-                __builtin_prefetch(&W[ip]);
-                __builtin_prefetch(&F[ip], 1);
-                __builtin_prefetch(&T[ip], 1);
-                __builtin_prefetch(&R[ip]);
-            }
-            const double Ri = R[i];
-            // a wall bridge keeps the particle queried, with the largest reach of its own bridges
-            double bridgeReach = 0.0;
-            if constexpr (A::enabled) {
-                for (int m = 0; m < s.wallCount[q]; ++m) {
-                    const double* hb = &s.wallHist[(static_cast<std::size_t>(q) * MW + m) * H + HA];
-                    if (hb[0] > 0.0) bridgeReach = std::max(bridgeReach, A::liveReach(hb));
-                }
-            }
-            const bool bridged = bridgeReach > 0.0;
-            const double room = s.wallClear[q] - wallDisp;  // what the particle may still travel
-            const double moved2 = X0 ? (X[i] - X0[i]).squaredNorm() : 0.0;
-            if (X0 && room > 0.0 && moved2 < room * room && !bridged) {
-                s.wallCount[q] = 0;  // cannot touch yet: no query
-                continue;
-            }
-            // how far the particle and the walls may have moved since its wall cache was gathered:
-            // the queries skip the cached triangles that cannot be within their reach
-            const double travel = X0 ? std::sqrt(moved2) + wallDisp : std::numeric_limits<double>::infinity();
-            buf.clear();
-            // the reach beyond contact is needed for a particle's wall bridges only: without one, a
-            // point beyond contact neither forms a bridge (that needs contact) nor keeps a history
-            // (a query within R finds every contact; the cost of a query grows with its reach).
-            // With bridges, their own largest reach (not the global wallRange): a point beyond it
-            // holds no bridge of this particle, so it would add nothing
-            const Index it0 = s.wallItemStart[q];
-            const int nItems = static_cast<int>(s.wallItemStart[q + 1] - it0);
-            WallKey* keys = &s.wallKeys[static_cast<std::size_t>(q) * MW];
-            double* wh = H > 0 ? &s.wallHist[static_cast<std::size_t>(q) * MW * H] : nullptr;
-            const int oldCount = s.wallCount[q];
-            s.walls.queryNear(X[i], Ri, 0.0, s.wallItems.data() + it0, nItems, buf, travel);
-            if constexpr (A::enabled) {
-                // Most bridged particles touch the features of all their bridges (96 % of these
-                // queries in the wet hopper): then the query within R (the dry one, a quarter of the
-                // candidates) gives the same contacts as the one with the bridges' reach - the
-                // points beyond contact that the wide query adds hold no bridge (every bridge's
-                // feature is matched exactly, which takes precedence below), so they add nothing.
-                // Otherwise the wide query.
-                bool all = true;
-                for (int m = 0; bridged && m < oldCount && all; ++m) {
-                    if (!(wh[m * H + HA] > 0.0)) continue;
-                    bool found = false;
-                    for (const WallContactPoint& pt : buf)
-                        found |= keys[m].wall == pt.wall && keys[m].feature == pt.feature && pt.material >= 0 &&
-                                 pt.material < nMat;
-                    all = found;
-                }
-                if (!all) {
-                    buf.clear();
-                    s.walls.queryNear(X[i], Ri, std::min(bridgeReach, s.wallRange[MAT[i]]), s.wallItems.data() + it0,
-                                      nItems, buf, travel);
-                }
-            }
-            WallKey newKeys[MW];
-            double newHist[MW * H + 1];
-            int nn = 0;
-            [[maybe_unused]] bool used[MW] = {};  // wet: an old history is handed to one new contact only
-            // wet: the old history holding a bridge whose feature is reported again stays with it (an
-            // adjacent feature sorted first does not take it over); reserved before the hand-overs
-            [[maybe_unused]] bool reserved[MW] = {};
-            if constexpr (A::enabled && H > 0) {
-                for (const WallContactPoint& pt : buf) {
-                    if (pt.material < 0 || pt.material >= nMat) continue;
-                    for (int m = 0; m < oldCount; ++m)
-                        if (keys[m].wall == pt.wall && keys[m].feature == pt.feature) {
-                            reserved[m] = wh[m * H + HA] > 0.0;
-                            break;
-                        }
-                }
-            }
-            for (const WallContactPoint& pt : buf) {
-                const double delta = Ri - pt.distance;
-                if (!A::enabled && delta <= 0.0) continue;
-                if (pt.material < 0 || pt.material >= nMat) {
-                    ++badWallMaterial;
-                    continue;
-                }
-                if (nn == MW) {
-                    ++wallOverflow;
-                    continue;
-                }
-                double* h = newHist + nn * H;
-                if constexpr (H > 0) {
-                    int m = 0;
-                    if constexpr (A::enabled) {
-                        // as below, but a history holding a bridge (liquid) is never copied to two
-                        // contacts, and is handed over to an adjacent feature only if its own is not
-                        // reported (reserved); one without a bridge is handed over as by the dry law,
-                        // so a wet law without liquid gives the dry bits
-                        while (m < oldCount && (used[m] || !(keys[m].wall == pt.wall && keys[m].feature == pt.feature))) ++m;
-                        if (m == oldCount) {
-                            m = 0;
-                            while (m < oldCount && (used[m] || reserved[m] ||
-                                                    !(keys[m].wall == pt.wall &&
-                                                      s.walls.featuresAdjacent(pt.wall, keys[m].feature, pt.feature))))
-                                ++m;
-                        }
-                        if (m < oldCount && wh[m * H + HA] > 0.0) used[m] = true;
-                    } else {
-                        while (m < oldCount && !(keys[m].wall == pt.wall && keys[m].feature == pt.feature)) ++m;
-                        if (m == oldCount) {
-                            // rolled onto a neighbouring facet/edge/vertex: hand the history over
-                            m = 0;
-                            while (m < oldCount && !(keys[m].wall == pt.wall &&
-                                                     s.walls.featuresAdjacent(pt.wall, keys[m].feature, pt.feature)))
-                                ++m;
-                        }
-                    }
-                    if (m < oldCount) std::copy(wh + m * H, wh + m * H + H, h);
-                    else std::fill(h, h + H, 0.0);
-                }
-                ContactGeometry g;
-                g.n = pt.normal;
-                g.delta = delta;
-                g.Reff = Ri;
-                g.invMi = IM[i];
-                g.invMj = 0.0;
-                g.meff = 1.0 / g.invMi;
-                g.a = delta > 0.0 ? std::sqrt(Ri * delta) : 0.0;
-                const double ci = Ri - 0.5 * delta;
-                g.vrel = V[i] - ci * W[i].cross(g.n) - pt.wallVelocity;
-                g.vn = g.vrel.dot(g.n);
-                g.vt = g.vrel - g.vn * g.n;
-                g.wrel = W[i];
-                g.Ri = Ri;
-                g.Rj = 0.0;
-                g.invIi = II[i];
-                g.invIj = 0.0;
-                g.dt = dt;
-                g.i = i;
-                g.wall = pt.wall;
-                g.mi = MAT[i];
-                g.mj = pt.material;
-                g.user = user;
-                const PairCoeffs& c = C[MAT[i] * nMat + pt.material];
-                ContactForce cf;
-                double fe;
-                if (!Law::evaluate(g, c, h, cf, fe)) continue;
-                if constexpr (A::enabled) {
-                    if (wallEv && A::pending(g, h + HA)) wallEv->push_back(WallEvent{q, nn, 0.0, pt.material});
-                }
-                newKeys[nn++] = WallKey{pt.wall, pt.feature};
-                F[i] += cf.fn * g.n + cf.ft;
-                T[i] += cf.mroll - ci * g.n.cross(cf.ft);
-                if (delta > 0.0) {
-                    ++nw;
-                    maxRatio = std::max(maxRatio, delta / Ri);
-                }
-            }
-            if constexpr (A::enabled) {
-                // a bridge whose wall feature is no longer reported (wall switched off, or more
-                // features than slots): its liquid goes back to the particle in the serial pass
-                for (int m = 0; m < oldCount; ++m)
-                    if (!used[m] && wh[m * H + HA] > 0.0 && wallEv) wallEv->push_back(WallEvent{q, -1, wh[m * H + HA], -1});
-            }
-            s.wallCount[q] = nn;
-            std::copy(newKeys, newKeys + nn, keys);
-            if constexpr (H > 0) std::copy(newHist, newHist + nn * H, wh);
-        }
+        wallLoop<Law, Stride>(s, F, T, nw, maxRatio, badWallMaterial, wallOverflow, user, wallEv);
     }
-
-    if (nt > 1) {
-#pragma omp parallel for num_threads(nt) schedule(static)
-        for (Index i = 0; i < N; ++i) {
-            Vec3 f = p.mass[i] * grav + p.fExt[i];
-            Vec3 tq = p.torqueExt[i];
-            for (int t = 0; t < nt; ++t) {
-                f += s.fBuf[t][i];
-                tq += s.tBuf[t][i];
-            }
-            p.f[i] = f;
-            p.torque[i] = tq;
-        }
-    }
+    if (nt > 1) sumThreadForces(s);
     s.hotFresh = false;
     s.forceInit = false;
     s.maxOverlapRatio = maxRatio;
@@ -1134,7 +947,7 @@ void forcesKernel(System::State& s) {
     s.nWallContacts = nw;
     if (badWallMaterial > 0)
         throw InputError("a wall reports a material index outside the material table (have " +
-                         std::to_string(nMat) + " materials)");
+                         std::to_string(s.nMat) + " materials)");
     if (wallOverflow > 0)
         s.log("warning: a particle touched more than " + std::to_string(MW) + " wall features; extra ones ignored");
 }
@@ -1172,9 +985,8 @@ double energyKernel(const System::State& s) {
             if (g.delta <= 0.0 || pt.material < 0 || pt.material >= s.nMat) continue;
             g.Reff = p.radius[i];
             g.a = std::sqrt(g.Reff * g.delta);
-            const double* h = nullptr;
             static const double zero[16] = {};
-            h = zero;
+            const double* h = zero;
             for (int m = 0; m < s.wallCount[q]; ++m) {
                 const WallKey& key = s.wallKeys[q * System::State::maxWall + m];
                 if (key.wall == pt.wall && key.feature == pt.feature && H > 0)

@@ -250,8 +250,8 @@ struct BridgedPairs {
     std::vector<Index> idx;     // partner's new index
 };
 
-BridgedPairs collectBridgedPairs(const System::State& s, const OldList& old, const std::vector<Index>& prev, bool restoring,
-                                 const std::vector<std::pair<GlobalId, GlobalId>>* bridged) {
+BridgedPairs collectBridgedPairs(const System::State& s, const OldList& old, const std::vector<Index>& prev,
+                                 bool restoring, const std::vector<std::pair<GlobalId, GlobalId>>* bridged) {
     const std::size_t N = s.p.size();
     const int H = s.H;
     BridgedPairs b;
@@ -474,7 +474,8 @@ struct WallReach {
     std::vector<double> cache;  // reach beyond contact of its near-wall cache
 };
 
-WallReach wallReaches(System::State& s, const OldList& old, const std::vector<Index>& prev, bool restoring, double nearSkin) {
+WallReach wallReaches(System::State& s, const OldList& old, const std::vector<Index>& prev, bool restoring,
+                      double nearSkin) {
     const Particles& p = s.p;
     const std::size_t N = p.size();
     const int H = s.H;
