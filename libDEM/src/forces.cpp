@@ -322,6 +322,51 @@ DEM_INLINE void addPairForce(const ContactGeometry& g, const ContactForce& cf, d
     Tj -= cf.mroll + cj * nxt;
 }
 
+// The beyond-contact batch of the AVX-512 pass 1 holds indices only (rowLanes): its pairs'
+// separations and sums by pass 1's expressions (the same values)
+DEM_INLINE void beyondBatchSeparations(PairBatch& b, const HotParticle* HP) {
+    const int n = b.n;
+    for (int m = 0; m < n; ++m) {
+        const HotParticle& hi = HP[b.i[m]];
+        const HotParticle& hj = HP[b.j[m]];
+        const double dx = hi.x.x() - hj.x.x(), dy = hi.x.y() - hj.x.y(), dz = hi.x.z() - hj.x.z();
+        b.dx[m] = dx;
+        b.dy[m] = dy;
+        b.dz[m] = dz;
+        b.d2[m] = (dx * dx + dy * dy) + dz * dz;
+        b.rs[m] = hi.r + hj.r;
+        b.ms[m] = hi.invM + hj.invM;
+        b.rr[m] = hi.r * hj.r;
+    }
+}
+
+// Pass 2: a batch's normals, overlaps, effective radii and masses, contact radii and damping
+// scales - the square roots and the division, vectorisable (no loop-carried dependence)
+template <class NL>
+DEM_INLINE void batchContactGeometry(PairBatch& b) {
+    const int n = b.n;
+    for (int m = 0; m < n; ++m) {
+        const double d = std::sqrt(b.d2[m]);
+        const double inv = 1.0 / (d * b.rs[m] * b.ms[m]);
+        const double sc = b.rs[m] * b.ms[m] * inv;
+        b.nx[m] = b.dx[m] * sc;
+        b.ny[m] = b.dy[m] * sc;
+        b.nz[m] = b.dz[m] * sc;
+        const double delta = b.rs[m] - d;
+        b.delta[m] = delta;
+        const double reff = b.rr[m] * d * b.ms[m] * inv;
+        b.reff[m] = reff;
+        const double meff = d * b.rs[m] * inv;
+        b.meff[m] = meff;
+        // sqrt(R* max(delta, 0)), not sqrt(max(R* delta, 0)): GCC vectorises the latter as a
+        // square root of the negative product masked afterwards, which raises the invalid flag
+        // (a trap under OpenFOAM's FOAM_SIGFPE) for a bridged pair beyond contact; same bits
+        const double a = std::sqrt(reff * std::max(delta, 0.0));
+        b.a[m] = a;
+        b.ds[m] = NL::dampingScaleOf(meff, a);
+    }
+}
+
 // Wet laws (an adhesion slot with state, liquid bridges): pass 1 also keeps the pairs that are
 // not touching but hold a bridge (adhesion history > 0: the slot's apply() adds its force), pass 3
 // evaluates them as Law::evaluate does, and every alive contact the slot marks pending (formation,
@@ -452,43 +497,8 @@ void pairLoopBatched(System::State& s, Vec3* F, Vec3* T, long& nc, double& maxRa
             mr = mrL;
             b.n = 0;
         };
-        // the beyond-contact batch of the AVX-512 pass 1 holds indices only (rowLanes): the geometry
-        // by pass 1's expressions (the same values)
-        if (beyond) {
-            for (int m = 0; m < n; ++m) {
-                const HotParticle& hi = HP[b.i[m]];
-                const HotParticle& hj = HP[b.j[m]];
-                const double dx = hi.x.x() - hj.x.x(), dy = hi.x.y() - hj.x.y(), dz = hi.x.z() - hj.x.z();
-                b.dx[m] = dx;
-                b.dy[m] = dy;
-                b.dz[m] = dz;
-                b.d2[m] = (dx * dx + dy * dy) + dz * dz;
-                b.rs[m] = hi.r + hj.r;
-                b.ms[m] = hi.invM + hj.invM;
-                b.rr[m] = hi.r * hj.r;
-            }
-        }
-        // pass 2: square roots and the division, vectorisable (no loop-carried dependence)
-        for (int m = 0; m < n; ++m) {
-            const double d = std::sqrt(b.d2[m]);
-            const double inv = 1.0 / (d * b.rs[m] * b.ms[m]);
-            const double sc = b.rs[m] * b.ms[m] * inv;
-            b.nx[m] = b.dx[m] * sc;
-            b.ny[m] = b.dy[m] * sc;
-            b.nz[m] = b.dz[m] * sc;
-            const double delta = b.rs[m] - d;
-            b.delta[m] = delta;
-            const double reff = b.rr[m] * d * b.ms[m] * inv;
-            b.reff[m] = reff;
-            const double meff = d * b.rs[m] * inv;
-            b.meff[m] = meff;
-            // sqrt(R* max(delta, 0)), not sqrt(max(R* delta, 0)): GCC vectorises the latter as a
-            // square root of the negative product masked afterwards, which raises the invalid flag
-            // (a trap under OpenFOAM's FOAM_SIGFPE) for a bridged pair beyond contact; same bits
-            const double a = std::sqrt(reff * std::max(delta, 0.0));
-            b.a[m] = a;
-            b.ds[m] = NL::dampingScaleOf(meff, a);
-        }
+        if (beyond) beyondBatchSeparations(b, HP);
+        batchContactGeometry<NL>(b);
         if constexpr (kVectorPass3<Law> || kWetLanes<Law>) {
             // pass 3 vectorised: gather, evaluate all lanes at once, then accumulate in list order;
             // a batch of one pair of materials (the common case) reads its coefficients once
