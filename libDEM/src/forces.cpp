@@ -68,9 +68,8 @@ constexpr bool kBridgeLanes = kWetLanes<Law> && std::is_same_v<typename Law::Adh
 constexpr Index kPrefetchLanes = 32;  // list pairs ahead
 // From this many particles the partners are fetched kPrefetchLanesFar pairs ahead: the gather array
 // (8 MB here) and the step's other arrays are beyond the last-level cache, and a partner in the
-// layer of cells above is first read this step from memory. In-process A/B at 160,000 (same bits,
-// median of 20-24 chunks), distance 48 / 64 / 96 / 128 against 32: static +5 / +6 / +6.5 / +4 %,
-// discharge (64) +3.7 %; at 10,000 and 20,000 64 was 1.5 % and 0.8 % slower in the static bed.
+// layer of cells above is first read this step from memory. Below it the nearer distance is
+// faster (doc/performance.md, "Tuning constants").
 constexpr Index kPrefetchLanesFarFrom = 65536;
 constexpr Index kPrefetchLanesFar = 64;
 // Pass 1 of one list row with AVX-512, 8 list pairs at a time: the partners' positions, radii
@@ -96,11 +95,8 @@ constexpr int kBeyondFlush = 32;
 // the lines of list positions k .. k+7, kept or not; the candidates' rows: each lane's line) when
 // the history array is beyond L2. No mask, no loop over the kept lanes: that loop (a prefetch per
 // kept pair, found by count-trailing-zeros) cost more than it saved while the histories were
-// cached - 1-9 % on the dry 10,000 bed - and took 7 % of the wet 20,000 bed's pair loop itself.
-// In-process A/B of the two (same bits), chunks alternating, median of 12-18 chunks: wet hopper
-// 20,000 Willett w 30 % +7-8 % / +5 % (static / discharge, 2 runs), 4000 +3 % / +4 % (from 0 bytes
-// against none); dry 160,000 +4.5 % / +3.4 %, 80,000 +1 % / +1 %, 20,000 +5 % / +3 % (against
-// none), 10,000 +1 % / +1 %; dry 4000 (0.5 MB of histories) -1 % / 0: hence the threshold.
+// cached and took a share of the wet bed's pair loop itself. Below the threshold (histories that
+// fit in L2) the prefetches cost more than they save (doc/performance.md, "Tuning constants").
 constexpr std::size_t kPrefetchHistoryFrom = std::size_t(1) << 20;  // bytes of the history array
 // Beyond the last-level cache (the settled 160,000 bed's arrays are ~20x its 32 MB) the pair loop
 // stalled on lines that the hardware prefetchers do not bring in time: a profile of that bed's static
@@ -108,8 +104,8 @@ constexpr std::size_t kPrefetchHistoryFrom = std::size_t(1) << 20;  // bytes of 
 // forward walk with gaps through a 0.8 MB array) against 2 % in the 10,000 bed, and 6 % on the next
 // row's start. So the candidates' rows prefetch the flag kPrefetchActive pairs ahead, their partner
 // and position arrays kPrefetchCandidates ahead, the row starts kPrefetchRowStarts ahead, and every
-// row the own entry of the row kPrefetchRows ahead. In-process A/B (same bits, alternating chunks,
-// median of 18-20): 160,000 static +7-8 %, discharge +4.5 %; 10,000 and 20,000 within +-1 %.
+// row the own entry of the row kPrefetchRows ahead: a gain beyond the last-level cache, neutral
+// within it (doc/performance.md, "Tuning constants").
 constexpr Index kPrefetchActive = 64;      // candidate pairs ahead
 constexpr Index kPrefetchCandidates = 160;  // candidate pairs ahead
 template <bool Wet, int H, bool Cand, class Process, class ProcessBeyond>
@@ -257,9 +253,8 @@ DEM_INLINE void prefetchRowEntry(const HotParticle* HP, Index i) {
 // The rows' partners in the layer of cells above (the arrays are sorted by cell, z slowest) are the
 // pair loop's first reads of those particles in the step: at row i, the particle State::listAhead
 // entries ahead (the list's farthest partner) is prefetched, so that the front of first reads moves
-// one particle per row ahead of them (kPrefetchLanes* catch the rest).
-// In-process A/B (same bits, median of 18-20 chunks): 160,000 static +5.5 %, discharge +3.3 %
-// (State::listAhead + 64: +2.4 / +0.9 %); 10,000 +2 % / 0, 20,000 +3.8 % / +0.8 % (noisier).
+// one particle per row ahead of them (kPrefetchLanes* catch the rest); farther ahead gains less
+// (doc/performance.md, "Tuning constants").
 DEM_INLINE void prefetchFront(const HotParticle* HP, const Vec3* F, const Vec3* T, Index f) {
     prefetchRowEntry(HP, f);
     __builtin_prefetch(&F[f], 1);

@@ -262,10 +262,9 @@ inline void fillHot(HotParticle& h, const HotSource& p, Index i) {
 // fillHot with non-temporal stores, for scenes whose arrays far exceed the caches (System::step,
 // kStreamHotFrom): the drift writes every entry in full, and a normal store first reads the two
 // lines it overwrites (read for ownership); by the force pass they are evicted anyway, since the
-// step streams several hundred bytes per particle. Measured (160k settled bed, 1 thread,
-// alternating runs of the same build with and without): static 9.08e6 -> 9.45e6 particle-steps/s
-// (medians of 6 rounds, fast phase of the machine), +2.5 % (median of 8 short rounds, slow phase);
-// at 10k 1 % slower (the array is still in the caches there), hence the threshold. The thread
+// step streams several hundred bytes per particle. A gain where the array exceeds the last-level
+// cache, a loss where it still fits (hence kStreamHotFrom; doc/performance.md, "Tuning
+// constants"). The thread
 // that streams must fence (_mm_sfence) before another reads the entries. Same bytes as fillHot
 // (padding zeroed); test Threads.LargeSceneStreamsItsGatherArrayAndGivesEachRowTheMotionOfTheRowAlone.
 #if defined(__AVX512F__)
