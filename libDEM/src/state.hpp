@@ -264,8 +264,7 @@ inline void fillHot(HotParticle& h, const HotSource& p, Index i) {
 // lines it overwrites (read for ownership); by the force pass they are evicted anyway, since the
 // step streams several hundred bytes per particle. A gain where the array exceeds the last-level
 // cache, a loss where it still fits (hence kStreamHotFrom; doc/performance.md, "Tuning
-// constants"). The thread
-// that streams must fence (_mm_sfence) before another reads the entries. Same bytes as fillHot
+// constants"). The thread that streams must fence (_mm_sfence) before another reads the entries. Same bytes as fillHot
 // (padding zeroed); test Threads.LargeSceneStreamsItsGatherArrayAndGivesEachRowTheMotionOfTheRowAlone.
 #if defined(__AVX512F__)
 inline void streamHot(HotParticle& h, const HotSource& p, Index i) {
