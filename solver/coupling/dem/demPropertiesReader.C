@@ -12,6 +12,12 @@ namespace
     using Foam::wetDEM::checkKeywords;
     using Foam::wetDEM::getInRange;
 
+    // A particle's diameter from 1 um to 1 m: beyond either the particle is
+    // surely an input slip (a diameter of 1e-300 gave a zero mass and a
+    // floating-point trap)
+    const scalar smallestDiameter = 1e-6;
+    const scalar largestDiameter = 1;
+
     dem::Vec3 toVec3(const vector& v)
     {
         return dem::Vec3(v.x(), v.y(), v.z());
@@ -34,42 +40,59 @@ namespace
         return toVec3(v/mag(v));
     }
 
+    dem::Region readBoxRegion(const dictionary& dict)
+    {
+        checkKeywords(dict, {"type", "min", "max"});
+        const vector lo(getVector(dict, "min")), hi(getVector(dict, "max"));
+        if (lo.x() >= hi.x() || lo.y() >= hi.y() || lo.z() >= hi.z())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Region in " << dict.name() << ": min " << lo
+                << " must lie below max " << hi << " in x, y and z"
+                << exit(FatalIOError);
+        }
+        return dem::Region::box(toVec3(lo), toVec3(hi));
+    }
+
+    dem::Region readCylinderRegion(const dictionary& dict)
+    {
+        checkKeywords(dict, {"type", "base", "axis", "radius", "length"});
+        return dem::Region::cylinder
+        (
+            toVec3(getVector(dict, "base")), getUnit(dict, "axis"),
+            getInRange(dict, "radius", SMALL, GREAT),
+            getInRange(dict, "length", SMALL, GREAT)
+        );
+    }
+
+    dem::Region readConeRegion(const dictionary& dict)
+    {
+        checkKeywords(dict, {"type", "base", "axis", "r0", "r1", "length"});
+        // one of the two radii may be zero (a pointed cone), not both
+        const scalar r0 = getInRange(dict, "r0", 0, GREAT);
+        const scalar r1 = getInRange(dict, "r1", r0 > 0 ? 0 : SMALL, GREAT);
+        return dem::Region::cone
+        (
+            toVec3(getVector(dict, "base")), getUnit(dict, "axis"), r0, r1,
+            getInRange(dict, "length", SMALL, GREAT)
+        );
+    }
+
+    //- A region (injections, contactNetwork) by its type
     dem::Region readRegion(const dictionary& dict)
     {
         const word type(dict.get<word>("type"));
         if (type == "box")
         {
-            checkKeywords(dict, {"type", "min", "max"});
-            const vector lo(getVector(dict, "min")), hi(getVector(dict, "max"));
-            if (lo.x() >= hi.x() || lo.y() >= hi.y() || lo.z() >= hi.z())
-            {
-                FatalIOErrorInFunction(dict)
-                    << "Region in " << dict.name() << ": min " << lo
-                    << " must lie below max " << hi << " in x, y and z"
-                    << exit(FatalIOError);
-            }
-            return dem::Region::box(toVec3(lo), toVec3(hi));
+            return readBoxRegion(dict);
         }
         if (type == "cylinder")
         {
-            checkKeywords(dict, {"type", "base", "axis", "radius", "length"});
-            return dem::Region::cylinder
-            (
-                toVec3(getVector(dict, "base")), getUnit(dict, "axis"),
-                getInRange(dict, "radius", SMALL, GREAT),
-                getInRange(dict, "length", SMALL, GREAT)
-            );
+            return readCylinderRegion(dict);
         }
         if (type == "cone")
         {
-            checkKeywords(dict, {"type", "base", "axis", "r0", "r1", "length"});
-            const scalar r0 = getInRange(dict, "r0", 0, GREAT);
-            const scalar r1 = getInRange(dict, "r1", r0 > 0 ? 0 : SMALL, GREAT);
-            return dem::Region::cone
-            (
-                toVec3(getVector(dict, "base")), getUnit(dict, "axis"), r0, r1,
-                getInRange(dict, "length", SMALL, GREAT)
-            );
+            return readConeRegion(dict);
         }
         FatalIOErrorInFunction(dict)
             << "Region type " << type << " in " << dict.name()
@@ -78,90 +101,134 @@ namespace
         return dem::Region();
     }
 
+    dem::SizeDistribution readConstantDiameter(const dictionary& dict)
+    {
+        checkKeywords(dict, {"distribution", "d"});
+        return dem::SizeDistribution::constant
+        (
+            getInRange(dict, "d", smallestDiameter, largestDiameter)
+        );
+    }
+
+    dem::SizeDistribution readUniformDiameter(const dictionary& dict)
+    {
+        checkKeywords(dict, {"distribution", "dmin", "dmax"});
+        const scalar lo = getInRange(dict, "dmin", smallestDiameter, largestDiameter);
+        return dem::SizeDistribution::uniform
+        (
+            lo, getInRange(dict, "dmax", lo, largestDiameter)
+        );
+    }
+
+    dem::SizeDistribution readNormalDiameter(const dictionary& dict)
+    {
+        checkKeywords(dict, {"distribution", "mean", "sd", "dmin", "dmax"});
+        const scalar lo = getInRange(dict, "dmin", smallestDiameter, largestDiameter);
+        const scalar hi = getInRange(dict, "dmax", lo, largestDiameter);
+        return dem::SizeDistribution::normal
+        (
+            getInRange(dict, "mean", lo, hi),
+            getInRange(dict, "sd", 0, largestDiameter),
+            lo,
+            hi
+        );
+    }
+
+    dem::SizeDistribution readLogNormalDiameter(const dictionary& dict)
+    {
+        checkKeywords(dict, {"distribution", "mu", "sigma", "dmin", "dmax"});
+        const scalar lo = getInRange(dict, "dmin", smallestDiameter, largestDiameter);
+        const scalar hi = getInRange(dict, "dmax", lo, largestDiameter);
+        // the median exp(mu) within 3 sigma of [dmin, dmax], so that a share
+        // of the distribution lies inside the truncation (else every sample
+        // was clamped to dmin or dmax)
+        const scalar sigma = getInRange(dict, "sigma", 0, 10);
+        const scalar mu = getInRange
+        (
+            dict, "mu", std::log(lo) - 3*sigma, std::log(hi) + 3*sigma
+        );
+        return dem::SizeDistribution::logNormal(mu, sigma, lo, hi);
+    }
+
+    //- The diameters of a discrete distribution, each in the allowed range
+    //  (getInRange checks single values only)
+    void checkDiscreteDiameters(const dictionary& dict, const scalarList& d)
+    {
+        for (const scalar x : d)
+        {
+            if (!(x >= smallestDiameter && x <= largestDiameter))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Diameter " << x << " in " << dict.name()
+                    << " (values) is out of range: allowed is ["
+                    << smallestDiameter << ", " << largestDiameter << "] m"
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    //- Number fractions: none negative and a positive sum (libDEM
+    //  normalises them)
+    void checkDiscreteFractions(const dictionary& dict, const scalarList& f)
+    {
+        scalar total = 0, smallest = 0;
+        for (const scalar x : f)
+        {
+            total += x;
+            smallest = Foam::min(smallest, x);
+        }
+        if (smallest < 0 || !(total > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Keyword fractions = " << f << " in " << dict.name()
+                << ": the number fractions must be >= 0 with a positive"
+                << " sum" << exit(FatalIOError);
+        }
+    }
+
+    dem::SizeDistribution readDiscreteDiameter(const dictionary& dict)
+    {
+        checkKeywords(dict, {"distribution", "values", "fractions"});
+        const scalarList d(dict.get<scalarList>("values"));
+        const scalarList f(dict.get<scalarList>("fractions"));
+        if (d.size() != f.size() || d.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "In " << dict.name() << " 'values' and 'fractions' must be"
+                << " non-empty lists of equal length" << exit(FatalIOError);
+        }
+        checkDiscreteDiameters(dict, d);
+        checkDiscreteFractions(dict, f);
+        return dem::SizeDistribution::discrete
+        (
+            std::vector<double>(d.begin(), d.end()),
+            std::vector<double>(f.begin(), f.end())
+        );
+    }
+
+    //- An injection's diameter { distribution ...; } by its distribution
     dem::SizeDistribution readDiameter(const dictionary& dict)
     {
         const word kind(dict.get<word>("distribution"));
-        // 1 um to 1 m: beyond either the particle is surely an input slip (a
-        // diameter of 1e-300 gave a zero mass and a floating-point trap)
-        const scalar small = 1e-6, big = 1;
         if (kind == "constant")
         {
-            checkKeywords(dict, {"distribution", "d"});
-            return dem::SizeDistribution::constant(getInRange(dict, "d", small, big));
+            return readConstantDiameter(dict);
         }
         if (kind == "uniform")
         {
-            checkKeywords(dict, {"distribution", "dmin", "dmax"});
-            const scalar lo = getInRange(dict, "dmin", small, big);
-            return dem::SizeDistribution::uniform(lo, getInRange(dict, "dmax", lo, big));
+            return readUniformDiameter(dict);
         }
-        if (kind == "normal" || kind == "logNormal")
+        if (kind == "normal")
         {
-            const bool ln = kind == "logNormal";
-            checkKeywords
-            (
-                dict,
-                ln ? wordList({"distribution", "mu", "sigma", "dmin", "dmax"})
-                   : wordList({"distribution", "mean", "sd", "dmin", "dmax"})
-            );
-            const scalar lo = getInRange(dict, "dmin", small, big);
-            const scalar hi = getInRange(dict, "dmax", lo, big);
-            if (ln)
-            {
-                // the median exp(mu) within 3 sigma of [dmin, dmax], so that a
-                // share of the distribution lies inside the truncation (else
-                // every sample was clamped to dmin or dmax)
-                const scalar sigma = getInRange(dict, "sigma", 0, 10);
-                const scalar mu = getInRange
-                (
-                    dict, "mu", std::log(lo) - 3*sigma, std::log(hi) + 3*sigma
-                );
-                return dem::SizeDistribution::logNormal(mu, sigma, lo, hi);
-            }
-            return dem::SizeDistribution::normal
-            (
-                getInRange(dict, "mean", lo, hi), getInRange(dict, "sd", 0, big), lo, hi
-            );
+            return readNormalDiameter(dict);
+        }
+        if (kind == "logNormal")
+        {
+            return readLogNormalDiameter(dict);
         }
         if (kind == "discrete")
         {
-            checkKeywords(dict, {"distribution", "values", "fractions"});
-            const scalarList d(dict.get<scalarList>("values"));
-            const scalarList f(dict.get<scalarList>("fractions"));
-            if (d.size() != f.size() || d.empty())
-            {
-                FatalIOErrorInFunction(dict)
-                    << "In " << dict.name() << " 'values' and 'fractions' must be"
-                    << " non-empty lists of equal length" << exit(FatalIOError);
-            }
-            for (const scalar x : d)
-            {
-                if (!(x >= small && x <= big))
-                {
-                    FatalIOErrorInFunction(dict)
-                        << "Diameter " << x << " in " << dict.name()
-                        << " (values) is out of range: allowed is [" << small
-                        << ", " << big << "] m" << exit(FatalIOError);
-                }
-            }
-            scalar total = 0, smallest = 0;
-            for (const scalar x : f)
-            {
-                total += x;
-                smallest = Foam::min(smallest, x);
-            }
-            if (smallest < 0 || !(total > 0))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "Keyword fractions = " << f << " in " << dict.name()
-                    << ": the number fractions must be >= 0 with a positive"
-                    << " sum" << exit(FatalIOError);
-            }
-            return dem::SizeDistribution::discrete
-            (
-                std::vector<double>(d.begin(), d.end()),
-                std::vector<double>(f.begin(), f.end())
-            );
+            return readDiscreteDiameter(dict);
         }
         FatalIOErrorInFunction(dict)
             << "Keyword distribution = " << kind << " in " << dict.name()
@@ -184,19 +251,10 @@ namespace
         return getInRange(cg, "ratio", 1, 100);
     }
 
-    dem::PairProperties readPair(const dictionary& dict)
+    //- A pair's damping: from a restitution coefficient, or the damping
+    //  coefficients themselves
+    void readPairDamping(const dictionary& dict, dem::PairProperties& p)
     {
-        checkKeywords
-        (
-            dict,
-            {
-                "materials", "friction", "restitution", "damping", "cn", "ct",
-                "tangentialDamping", "rollingFriction", "rollingDamping",
-                "kn", "kt", "allowAttractiveDamping"
-            }
-        );
-        dem::PairProperties p;
-        p.friction = getInRange(dict, "friction", 0, 10);
         const word damping(dict.getOrDefault<word>("damping", "restitution"));
         if (damping == "restitution")
         {
@@ -216,6 +274,22 @@ namespace
                 << " is not valid. Valid choices are (restitution coefficients)"
                 << exit(FatalIOError);
         }
+    }
+
+    dem::PairProperties readPair(const dictionary& dict)
+    {
+        checkKeywords
+        (
+            dict,
+            {
+                "materials", "friction", "restitution", "damping", "cn", "ct",
+                "tangentialDamping", "rollingFriction", "rollingDamping",
+                "kn", "kt", "allowAttractiveDamping"
+            }
+        );
+        dem::PairProperties p;
+        p.friction = getInRange(dict, "friction", 0, 10);
+        readPairDamping(dict, p);
         p.tangentialDamping = dict.getOrDefault<bool>("tangentialDamping", true);
         p.allowAttractiveDamping =
             dict.getOrDefault<bool>("allowAttractiveDamping", true);
@@ -352,29 +426,15 @@ Foam::label Foam::wetDEM::coarseGrainedMaterial
 }
 
 
-Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
-(
-    const dictionary& dict,
-    const vector& g
-)
+namespace
 {
-    checkKeywords
-    (
-        dict,
-        {
-            "materials", "pairs", "contactModel", "timeStep", "skin", "walls",
-            "outlets", "injections", "gates", "output", "threads", "maxOverlapRatio",
-            "liquid", "contactNetwork"
-        }
-    );
+    using namespace Foam;
+    using namespace Foam::wetDEM;
 
-    demSetup s;
-    dem::SystemConfig& cfg = s.config;
-    cfg.gravity = toVec3(g);
-
-    // --- contact model slots (names checked by libDEM, which lists valid ones)
+    //- contactModel: the slots by name (checked by libDEM, which lists the
+    //  valid ones)
+    void readContactModel(const dictionary& m, dem::SystemConfig& cfg)
     {
-        const dictionary& m = dict.subDict("contactModel");
         checkKeywords(m, {"normal", "tangential", "rolling", "adhesion"});
         cfg.model.normal = m.getOrDefault<word>("normal", "hertz");
         cfg.model.tangential = m.getOrDefault<word>("tangential", "hertzMindlin");
@@ -382,15 +442,18 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         cfg.model.adhesion = m.getOrDefault<word>("adhesion", "none");
     }
 
-    // --- time step
+    void readTimeStep(const dictionary& t, dem::SystemConfig& cfg)
     {
-        const dictionary& t = dict.subDict("timeStep");
         checkKeywords(t, {"dt", "rayleighFraction", "hardLimit"});
         const scalar zero = 0, frac = 0.2, hard = 1.0;
         cfg.dt = getInRange(t, "dt", 0, 1, &zero);
         cfg.timeStepFraction = getInRange(t, "rayleighFraction", 1e-4, 1, &frac);
         cfg.timeStepHardLimit = getInRange(t, "hardLimit", cfg.timeStepFraction, 10, &hard);
     }
+
+    //- The top-level scalars: the neighbour list's skin, the overlap guard
+    //  and the thread count
+    void readSkinOverlapThreads(const dictionary& dict, dem::SystemConfig& cfg)
     {
         const scalar zero = 0, half = 0.5;
         const label none = 0;
@@ -399,9 +462,8 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         cfg.threads = getLabelInRange(dict, "threads", 0, 1024, &none);
     }
 
-    // --- materials
-    const dictionary& mats = dict.subDict("materials");
-    for (const entry& e : mats)
+    //- One entry of materials, added to the table
+    void readMaterial(const dictionary& mats, const entry& e, demSetup& s)
     {
         if (!e.isDict())
         {
@@ -440,13 +502,22 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
                 << ex.what() << exit(FatalIOError);
         }
     }
-    if (s.materials.size() == 0)
+
+    void readMaterials(const dictionary& mats, demSetup& s)
     {
-        FatalIOErrorInFunction(mats)
-            << "No material in " << mats.name() << exit(FatalIOError);
+        for (const entry& e : mats)
+        {
+            readMaterial(mats, e, s);
+        }
+        if (s.materials.size() == 0)
+        {
+            FatalIOErrorInFunction(mats)
+                << "No material in " << mats.name() << exit(FatalIOError);
+        }
     }
 
-    auto materialIndex = [&](const dictionary& d, const word& name)
+    //- The index of a material named in d; stops naming the defined ones
+    int materialIndex(const demSetup& s, const dictionary& d, const word& name)
     {
         const int i = s.materials.find(name);
         if (i < 0)
@@ -462,125 +533,143 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
                 << exit(FatalIOError);
         }
         return i;
-    };
-
-    // --- pairs: each pair that can meet must be given (checked in demCloud)
-    const dictionary& pairs = dict.subDict("pairs");
-    const label nMat = s.materials.size();
-    s.pairGiven.setSize(nMat*nMat, false);
-    for (const entry& e : pairs)
-    {
-        const dictionary& pd = e.dict();
-        const wordList names(pd.get<wordList>("materials"));
-        if (names.size() != 2)
-        {
-            FatalIOErrorInFunction(pd)
-                << "Keyword materials in " << pd.name()
-                << " must name two materials, e.g. (steel wall)"
-                << exit(FatalIOError);
-        }
-        const int a = materialIndex(pd, names[0]);
-        const int b = materialIndex(pd, names[1]);
-        s.materials.setPair(a, b, readPair(pd));
-        s.pairGiven[a*nMat + b] = s.pairGiven[b*nMat + a] = true;
     }
 
-    // --- walls from mesh patches
-    if (dict.found("walls"))
+    //- pairs: each pair that can meet must be given (checked in demCloud)
+    void readPairs(const dictionary& pairs, demSetup& s)
     {
-        const dictionary& w = dict.subDict("walls");
-        checkKeywords(w, {"patches", "analytic", "stl"});
-        if (w.found("stl"))
+        const label nMat = s.materials.size();
+        s.pairGiven.setSize(nMat*nMat, false);
+        for (const entry& e : pairs)
         {
-            for (const entry& e : w.subDict("stl"))
+            const dictionary& pd = e.dict();
+            const wordList names(pd.get<wordList>("materials"));
+            if (names.size() != 2)
             {
-                if (!e.isDict())
-                {
-                    FatalIOErrorInFunction(w)
-                        << "Entry " << e.keyword() << " in " << w.name()
-                        << "/stl must be a dictionary { file; material; }"
-                        << exit(FatalIOError);
-                }
-                const dictionary& sd = e.dict();
-                checkKeywords(sd, {"file", "material", "scale"});
-                demStlWall sw;
-                sw.name = e.keyword();
-                sw.file = sd.get<fileName>("file");
-                sw.material = sd.get<word>("material");
-                materialIndex(sd, sw.material);
-                const scalar one = 1;
-                sw.scale = getInRange(sd, "scale", SMALL, GREAT, &one);
-                s.stlWalls.append(sw);
+                FatalIOErrorInFunction(pd)
+                    << "Keyword materials in " << pd.name()
+                    << " must name two materials, e.g. (steel wall)"
+                    << exit(FatalIOError);
             }
+            const int a = materialIndex(s, pd, names[0]);
+            const int b = materialIndex(s, pd, names[1]);
+            s.materials.setPair(a, b, readPair(pd));
+            s.pairGiven[a*nMat + b] = s.pairGiven[b*nMat + a] = true;
         }
-        if (w.found("analytic"))
+    }
+
+    //- walls/stl: triangle walls from STL files (read and checked by demCloud)
+    void readStlWalls(const dictionary& w, demSetup& s)
+    {
+        for (const entry& e : w.subDict("stl"))
         {
-            for (const entry& e : w.subDict("analytic"))
+            if (!e.isDict())
             {
-                const dictionary& ad = e.dict();
-                demAnalyticWall aw;
-                aw.name = e.keyword();
-                aw.type = ad.get<word>("type");
-                aw.material = ad.get<word>("material");
-                materialIndex(ad, aw.material);
-                if (aw.type == "plane")
-                {
-                    checkKeywords(ad, {"type", "material", "point", "normal"});
-                    aw.point = toVec3(getVector(ad, "point"));
-                    aw.axis = getUnit(ad, "normal");
-                }
-                else if (aw.type == "disc")
-                {
-                    checkKeywords(ad, {"type", "material", "centre", "normal", "radius", "rInner"});
-                    aw.point = toVec3(getVector(ad, "centre"));
-                    aw.axis = getUnit(ad, "normal");
-                    aw.radius = getInRange(ad, "radius", SMALL, GREAT);
-                    const scalar zero = 0;
-                    aw.rInner = getInRange(ad, "rInner", 0, aw.radius, &zero);
-                    if (aw.rInner >= aw.radius)
-                    {
-                        // libDEM: 0 <= rInner < radius (an annulus of no width)
-                        FatalIOErrorInFunction(ad)
-                            << "Keyword rInner = " << aw.rInner << " in " << ad.name()
-                            << " is out of range: allowed is [0, radius = "
-                            << aw.radius << ")" << exit(FatalIOError);
-                    }
-                }
-                else if (aw.type == "cylinder" || aw.type == "cone")
-                {
-                    const bool cyl = aw.type == "cylinder";
-                    checkKeywords
-                    (
-                        ad,
-                        cyl
-                      ? wordList({"type", "material", "base", "axis", "radius", "length", "inner"})
-                      : wordList({"type", "material", "base", "axis", "r0", "r1", "length", "inner"})
-                    );
-                    aw.point = toVec3(getVector(ad, "base"));
-                    aw.axis = getUnit(ad, "axis");
-                    aw.length = getInRange(ad, "length", SMALL, GREAT);
-                    // libDEM: a cylinder's radius > 0, a cone's r0 + r1 > 0
-                    aw.r0 = getInRange(ad, cyl ? "radius" : "r0", cyl ? SMALL : 0, GREAT);
-                    aw.r1 = cyl ? aw.r0 : getInRange(ad, "r1", aw.r0 > 0 ? 0 : SMALL, GREAT);
-                    aw.inner = ad.getOrDefault<bool>("inner", true);
-                }
-                else
-                {
-                    FatalIOErrorInFunction(ad)
-                        << "Wall type " << aw.type << " in " << ad.name()
-                        << " is not valid. Valid types are (plane disc cylinder cone)"
-                        << exit(FatalIOError);
-                }
-                s.analyticWalls.append(aw);
+                FatalIOErrorInFunction(w)
+                    << "Entry " << e.keyword() << " in " << w.name()
+                    << "/stl must be a dictionary { file; material; }"
+                    << exit(FatalIOError);
             }
+            const dictionary& sd = e.dict();
+            checkKeywords(sd, {"file", "material", "scale"});
+            demStlWall sw;
+            sw.name = e.keyword();
+            sw.file = sd.get<fileName>("file");
+            sw.material = sd.get<word>("material");
+            materialIndex(s, sd, sw.material);
+            const scalar one = 1;
+            sw.scale = getInRange(sd, "scale", SMALL, GREAT, &one);
+            s.stlWalls.append(sw);
         }
-        const dictionary& p = w.subOrEmptyDict("patches");
+    }
+
+    void readPlaneWall(const dictionary& ad, demAnalyticWall& aw)
+    {
+        checkKeywords(ad, {"type", "material", "point", "normal"});
+        aw.point = toVec3(getVector(ad, "point"));
+        aw.axis = getUnit(ad, "normal");
+    }
+
+    void readDiscWall(const dictionary& ad, demAnalyticWall& aw)
+    {
+        checkKeywords(ad, {"type", "material", "centre", "normal", "radius", "rInner"});
+        aw.point = toVec3(getVector(ad, "centre"));
+        aw.axis = getUnit(ad, "normal");
+        aw.radius = getInRange(ad, "radius", SMALL, GREAT);
+        const scalar zero = 0;
+        aw.rInner = getInRange(ad, "rInner", 0, aw.radius, &zero);
+        if (aw.rInner >= aw.radius)
+        {
+            // libDEM: 0 <= rInner < radius (an annulus of no width)
+            FatalIOErrorInFunction(ad)
+                << "Keyword rInner = " << aw.rInner << " in " << ad.name()
+                << " is out of range: allowed is [0, radius = "
+                << aw.radius << ")" << exit(FatalIOError);
+        }
+    }
+
+    //- A cylinder (radius) or a cone (r0 at the base, r1 at base + length
+    //  axis), inner: the particles inside
+    void readCylinderOrConeWall(const dictionary& ad, demAnalyticWall& aw)
+    {
+        const bool cyl = aw.type == "cylinder";
+        checkKeywords
+        (
+            ad,
+            cyl
+          ? wordList({"type", "material", "base", "axis", "radius", "length", "inner"})
+          : wordList({"type", "material", "base", "axis", "r0", "r1", "length", "inner"})
+        );
+        aw.point = toVec3(getVector(ad, "base"));
+        aw.axis = getUnit(ad, "axis");
+        aw.length = getInRange(ad, "length", SMALL, GREAT);
+        // libDEM: a cylinder's radius > 0, a cone's r0 + r1 > 0
+        aw.r0 = getInRange(ad, cyl ? "radius" : "r0", cyl ? SMALL : 0, GREAT);
+        aw.r1 = cyl ? aw.r0 : getInRange(ad, "r1", aw.r0 > 0 ? 0 : SMALL, GREAT);
+        aw.inner = ad.getOrDefault<bool>("inner", true);
+    }
+
+    //- One entry of walls/analytic, by its type
+    demAnalyticWall readAnalyticWall(const entry& e, const demSetup& s)
+    {
+        const dictionary& ad = e.dict();
+        demAnalyticWall aw;
+        aw.name = e.keyword();
+        aw.type = ad.get<word>("type");
+        aw.material = ad.get<word>("material");
+        materialIndex(s, ad, aw.material);
+        if (aw.type == "plane")
+        {
+            readPlaneWall(ad, aw);
+        }
+        else if (aw.type == "disc")
+        {
+            readDiscWall(ad, aw);
+        }
+        else if (aw.type == "cylinder" || aw.type == "cone")
+        {
+            readCylinderOrConeWall(ad, aw);
+        }
+        else
+        {
+            FatalIOErrorInFunction(ad)
+                << "Wall type " << aw.type << " in " << ad.name()
+                << " is not valid. Valid types are (plane disc cylinder cone)"
+                << exit(FatalIOError);
+        }
+        return aw;
+    }
+
+    //- walls/patches: the material of the mesh's wall patches, by name
+    //  (a regular expression)
+    void readWallPatches(const dictionary& p, demSetup& s)
+    {
         for (const entry& e : p)
         {
             const dictionary& pd = e.dict();
             checkKeywords(pd, {"material"});
             const word mat(pd.get<word>("material"));
-            materialIndex(pd, mat);
+            materialIndex(s, pd, mat);
             s.wallPatchMaterials.append
             (
                 Tuple2<wordRe, word>(wordRe(e.keyword(), wordRe::REGEX), mat)
@@ -588,125 +677,158 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         }
     }
 
-    s.outletPatches = dict.getOrDefault<wordList>("outlets", wordList());
-
-    // --- injections
-    if (dict.found("injections"))
+    void readWalls(const dictionary& w, demSetup& s)
     {
-        const dictionary& inj = dict.subDict("injections");
-        for (const entry& e : inj)
+        checkKeywords(w, {"patches", "analytic", "stl"});
+        if (w.found("stl"))
         {
-            const dictionary& d = e.dict();
-            checkKeywords
-            (
-                d,
-                {
-                    "material", "diameter", "count", "region", "mode", "rate",
-                    "start", "velocity", "tag", "seed", "maxAttempts", "coarseGraining"
-                }
-            );
-            demInjection in;
-            in.name = e.keyword();
-            dem::InsertionSpec& sp = in.spec;
-            sp.name = e.keyword();
-            sp.material = materialIndex(d, d.get<word>("material"));
-            sp.diameter = readDiameter(d.subDict("diameter"));
-            sp.count = getLabelInRange(d, "count", 1, 1000000000);
-            sp.region = readRegion(d.subDict("region"));
-            const word mode(d.getOrDefault<word>("mode", "pack"));
-            if (mode != "pack" && mode != "pour")
+            readStlWalls(w, s);
+        }
+        if (w.found("analytic"))
+        {
+            for (const entry& e : w.subDict("analytic"))
             {
-                FatalIOErrorInFunction(d)
-                    << "Keyword mode = " << mode << " in " << d.name()
-                    << " is not valid. Valid modes are (pack pour)"
-                    << exit(FatalIOError);
+                s.analyticWalls.append(readAnalyticWall(e, s));
             }
-            in.pack = mode == "pack";
-            const scalar zero = 0;
-            sp.rate = in.pack ? 0 : getInRange(d, "rate", SMALL, GREAT);
-            sp.start = getInRange(d, "start", 0, GREAT, &zero);
-            sp.velocity = toVec3(d.getOrDefault<vector>("velocity", Zero));
-            sp.tag = d.getOrDefault<label>("tag", 0);
-            sp.seed = d.getOrDefault<label>("seed", 12345);
-            // random trial positions per particle before the region counts as full
-            const label attempts = sp.maxAttempts;
-            sp.maxAttempts = getLabelInRange(d, "maxAttempts", 1, 10000000, &attempts);
-            // coarse graining: count, rate and diameter are the particles' (the
-            // scene as it is); the injection places count/l^3 parcels of l x
-            // their diameter (the same solid volume and mass), at rate/l^3
-            in.particles = sp.count;
-            in.particleDiameter = sp.diameter;
-            if (d.found("coarseGraining"))
-            {
-                sp.material = coarseGrainedMaterial(s, sp.material, readCoarseGraining(d));
-            }
-            in.ratio = s.materials[sp.material].coarseGraining;
-            if (in.ratio != 1)
-            {
-                const scalar l3 = pow3(in.ratio);
-                sp.count = max(label(1), label(std::lround(sp.count/l3)));
-                sp.rate /= l3;
-                sp.diameter = sp.diameter.scaled(in.ratio);
-            }
-            if (s.materials[sp.material].rigid)
-            {
-                FatalIOErrorInFunction(d)
-                    << "Injection " << in.name << " in " << d.name() << ": material "
-                    << d.get<word>("material") << " is rigid (a wall material):"
-                    << " particles need a material with E, nu and rho"
-                    << exit(FatalIOError);
-            }
+        }
+        readWallPatches(w.subOrEmptyDict("patches"), s);
+    }
 
-            // more particles than fit: random close packing is 0.64 of the
-            // region's volume; a random insertion reaches about 0.3-0.55 (a
-            // pour places a batch at a time, checked by demCloud)
-            const scalar dmean = 0.5*(sp.diameter.smallest() + sp.diameter.largest());
-            const scalar solid = sp.count*dem::pi/6*pow3(dmean);
-            const scalar fraction = solid/sp.region.volume();
-            if (in.pack && fraction > 0.55)
-            {
-                FatalIOErrorInFunction(d)
-                    << "Injection " << in.name << " in " << d.name() << ": "
-                    << sp.count << " particles of mean diameter " << dmean
-                    << " m fill " << 100*fraction << " % of the region's volume;"
-                    << " a random insertion reaches at most about 55 %"
-                    << " (random close packing 64 %). Use a larger region or"
-                    << " fewer particles." << exit(FatalIOError);
-            }
-            s.injections.append(in);
+    //- An injection's mode: pack (all at its start) or pour (at a rate)
+    bool readInjectionPacks(const dictionary& d)
+    {
+        const word mode(d.getOrDefault<word>("mode", "pack"));
+        if (mode != "pack" && mode != "pour")
+        {
+            FatalIOErrorInFunction(d)
+                << "Keyword mode = " << mode << " in " << d.name()
+                << " is not valid. Valid modes are (pack pour)"
+                << exit(FatalIOError);
+        }
+        return mode == "pack";
+    }
+
+    //- Coarse graining: count, rate and diameter are the particles' (the
+    //  scene as it is); the injection places count/l^3 parcels of l x their
+    //  diameter (the same solid volume and mass), at rate/l^3
+    void coarseGrainInjection(const dictionary& d, demSetup& s, demInjection& in)
+    {
+        dem::InsertionSpec& sp = in.spec;
+        in.particles = sp.count;
+        in.particleDiameter = sp.diameter;
+        if (d.found("coarseGraining"))
+        {
+            sp.material = coarseGrainedMaterial(s, sp.material, readCoarseGraining(d));
+        }
+        in.ratio = s.materials[sp.material].coarseGraining;
+        if (in.ratio != 1)
+        {
+            const scalar l3 = pow3(in.ratio);
+            sp.count = max(label(1), label(std::lround(sp.count/l3)));
+            sp.rate /= l3;
+            sp.diameter = sp.diameter.scaled(in.ratio);
         }
     }
 
-    // --- gates: discs that close an opening until openAt
-    if (dict.found("gates"))
+    //- A rigid material has no stiffness or mass to give a particle
+    void checkInjectionMaterial
+    (
+        const dictionary& d,
+        const demSetup& s,
+        const demInjection& in
+    )
     {
-        const dictionary& gd = dict.subDict("gates");
-        for (const entry& e : gd)
+        if (s.materials[in.spec.material].rigid)
         {
-            const dictionary& d = e.dict();
-            checkKeywords(d, {"type", "centre", "normal", "radius", "material", "openAt"});
-            const word type(d.getOrDefault<word>("type", "disc"));
-            if (type != "disc")
-            {
-                FatalIOErrorInFunction(d)
-                    << "Gate type " << type << " in " << d.name()
-                    << " is not valid. Valid types are (disc)" << exit(FatalIOError);
-            }
-            demGate gt;
-            gt.name = e.keyword();
-            gt.centre = toVec3(getVector(d, "centre"));
-            gt.normal = getUnit(d, "normal");
-            gt.radius = getInRange(d, "radius", SMALL, GREAT);
-            gt.material = d.get<word>("material");
-            materialIndex(d, gt.material);
-            gt.openAt = getInRange(d, "openAt", 0, GREAT);
-            s.gates.append(gt);
+            FatalIOErrorInFunction(d)
+                << "Injection " << in.name << " in " << d.name() << ": material "
+                << d.get<word>("material") << " is rigid (a wall material):"
+                << " particles need a material with E, nu and rho"
+                << exit(FatalIOError);
         }
     }
 
-    if (dict.found("output"))
+    //- More particles than fit: random close packing is 0.64 of the
+    //  region's volume; a random insertion reaches about 0.3-0.55 (a pour
+    //  places a batch at a time, checked by demCloud)
+    void checkInjectionFits(const dictionary& d, const demInjection& in)
     {
-        const dictionary& o = dict.subDict("output");
+        const dem::InsertionSpec& sp = in.spec;
+        const scalar dmean = 0.5*(sp.diameter.smallest() + sp.diameter.largest());
+        const scalar solid = sp.count*dem::pi/6*pow3(dmean);
+        const scalar fraction = solid/sp.region.volume();
+        if (in.pack && fraction > 0.55)
+        {
+            FatalIOErrorInFunction(d)
+                << "Injection " << in.name << " in " << d.name() << ": "
+                << sp.count << " particles of mean diameter " << dmean
+                << " m fill " << 100*fraction << " % of the region's volume;"
+                << " a random insertion reaches at most about 55 %"
+                << " (random close packing 64 %). Use a larger region or"
+                << " fewer particles." << exit(FatalIOError);
+        }
+    }
+
+    demInjection readInjection(const entry& e, demSetup& s)
+    {
+        const dictionary& d = e.dict();
+        checkKeywords
+        (
+            d,
+            {
+                "material", "diameter", "count", "region", "mode", "rate",
+                "start", "velocity", "tag", "seed", "maxAttempts", "coarseGraining"
+            }
+        );
+        demInjection in;
+        in.name = e.keyword();
+        dem::InsertionSpec& sp = in.spec;
+        sp.name = e.keyword();
+        sp.material = materialIndex(s, d, d.get<word>("material"));
+        sp.diameter = readDiameter(d.subDict("diameter"));
+        sp.count = getLabelInRange(d, "count", 1, 1000000000);
+        sp.region = readRegion(d.subDict("region"));
+        in.pack = readInjectionPacks(d);
+        const scalar zero = 0;
+        sp.rate = in.pack ? 0 : getInRange(d, "rate", SMALL, GREAT);
+        sp.start = getInRange(d, "start", 0, GREAT, &zero);
+        sp.velocity = toVec3(d.getOrDefault<vector>("velocity", Zero));
+        sp.tag = d.getOrDefault<label>("tag", 0);
+        sp.seed = d.getOrDefault<label>("seed", 12345);
+        // random trial positions per particle before the region counts as full
+        const label attempts = sp.maxAttempts;
+        sp.maxAttempts = getLabelInRange(d, "maxAttempts", 1, 10000000, &attempts);
+        coarseGrainInjection(d, s, in);
+        checkInjectionMaterial(d, s, in);
+        checkInjectionFits(d, in);
+        return in;
+    }
+
+    //- gates: discs that close an opening until openAt
+    demGate readGate(const entry& e, const demSetup& s)
+    {
+        const dictionary& d = e.dict();
+        checkKeywords(d, {"type", "centre", "normal", "radius", "material", "openAt"});
+        const word type(d.getOrDefault<word>("type", "disc"));
+        if (type != "disc")
+        {
+            FatalIOErrorInFunction(d)
+                << "Gate type " << type << " in " << d.name()
+                << " is not valid. Valid types are (disc)" << exit(FatalIOError);
+        }
+        demGate gt;
+        gt.name = e.keyword();
+        gt.centre = toVec3(getVector(d, "centre"));
+        gt.normal = getUnit(d, "normal");
+        gt.radius = getInRange(d, "radius", SMALL, GREAT);
+        gt.material = d.get<word>("material");
+        materialIndex(s, d, gt.material);
+        gt.openAt = getInRange(d, "openAt", 0, GREAT);
+        return gt;
+    }
+
+    void readOutput(const dictionary& o, demSetup& s)
+    {
         checkKeywords
         (
             o,
@@ -726,9 +848,17 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         s.tracerLayers = getLabelInRange(o, "tracerLayers", 0, 20, &none);
     }
 
-    if (dict.found("contactNetwork"))
+    //- contactNetwork/flowDisc: the disc the flow is counted through
+    void readFlowDisc(const dictionary& d, demContactNetwork& n)
     {
-        const dictionary& c = dict.subDict("contactNetwork");
+        checkKeywords(d, {"centre", "normal", "radius"});
+        n.discCentre = toVec3(getVector(d, "centre"));
+        n.discNormal = getUnit(d, "normal");
+        n.discRadius = getInRange(d, "radius", SMALL, GREAT);
+    }
+
+    void readContactNetwork(const dictionary& c, demContactNetwork& n)
+    {
         checkKeywords
         (
             c,
@@ -737,14 +867,9 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
                 "maxEvents"
             }
         );
-        demContactNetwork& n = s.network;
         n.enabled = true;
         n.region = readRegion(c.subDict("region"));
-        const dictionary& d = c.subDict("flowDisc");
-        checkKeywords(d, {"centre", "normal", "radius"});
-        n.discCentre = toVec3(getVector(d, "centre"));
-        n.discNormal = getUnit(d, "normal");
-        n.discRadius = getInRange(d, "radius", SMALL, GREAT);
+        readFlowDisc(c.subDict("flowDisc"), n);
         const scalar f = 10, w = 0.05;
         const label m = 10, e = 200;
         n.archFactor = getInRange(c, "archFactor", 1, 1e6, &f);
@@ -753,6 +878,154 @@ Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
         n.maxEvents = getLabelInRange(c, "maxEvents", 0, 1000000000, &e);
     }
 
+    //- liquid/basis: what waterContent is a fraction of
+    dem::bridge::WaterContentBasis readWaterContentBasis(const dictionary& l)
+    {
+        const word basis(l.get<word>("basis"));
+        if (basis == "volume")
+        {
+            return dem::bridge::WaterContentBasis::VolumePerSolidVolume;
+        }
+        if (basis != "mass")
+        {
+            FatalIOErrorInFunction(l)
+                << "Keyword basis = " << basis << " in " << l.name() << " is not valid."
+                << " Valid choices are (volume mass): liquid volume per solid volume,"
+                << " or liquid mass per solid mass" << exit(FatalIOError);
+        }
+        return dem::bridge::WaterContentBasis::MassPerSolidMass;
+    }
+
+    //- The liquid and the bridge's forces: capillary and viscous
+    void readBridgeForces(const dictionary& l, dem::WetConfig& w)
+    {
+        const scalar rhoL = 1000, sigma = 0.072, eta = 1e-3, hmin = 1e-6, zero = 0;
+        w.liquidDensity = getInRange(l, "liquidDensity", 1, 1e5, &rhoL);
+        w.surfaceTension = getInRange(l, "surfaceTension", 0, 1, &sigma);
+        w.viscosity = getInRange(l, "viscosity", 0, 1e4, &eta);
+        w.contactAngle = getInRange(l, "contactAngle", 0, 89, &zero)*dem::pi/180;
+        w.capillary = l.getOrDefault<word>("capillary", "toroidal");
+        w.viscousNormal = l.getOrDefault<bool>("viscousNormal", true);
+        w.viscousTangential = l.getOrDefault<bool>("viscousTangential", true);
+        w.minGap = getInRange(l, "minGap", 1e-12, 1e-2, &hmin);
+    }
+
+    //- The films, how a bridge takes liquid from them and gives it back at
+    //  rupture, and whether walls take bridges
+    void readFilmTransfer(const dictionary& l, dem::WetConfig& w)
+    {
+        const scalar zero = 0, frac = 0.05;
+        w.minFilmThickness = getInRange(l, "minFilmThickness", 0, 1e-2, &zero);
+        w.minFilmVolume = getInRange(l, "minFilmVolume", 0, 1, &zero);
+        w.filmTransfer = l.getOrDefault<word>("filmTransfer", "capFraction");
+        w.transferFraction = getInRange(l, "transferFraction", 1e-6, 0.5, &frac);
+        w.ruptureSplit = l.getOrDefault<word>("ruptureSplit", "asContributed");
+        w.wallBridges = l.getOrDefault<bool>("wallBridges", true);
+    }
+
+    //- The friction of wet contacts (lubrication)
+    void readWetFriction(const dictionary& l, dem::WetConfig& w)
+    {
+        const scalar zero = 0;
+        w.lubrication = l.getOrDefault<word>("lubrication", "none");
+        w.muWet = getInRange(l, "muWet", 0, 10, &zero);
+        w.wetFrictionWithBridge = l.getOrDefault<bool>("wetFrictionWithBridge", false);
+    }
+
+    void readPendularLimit(const dictionary& l, dem::WetConfig& w)
+    {
+        const scalar por = 0.4, sat = 0.3;
+        w.pendular.porosity = getInRange(l, "pendularPorosity", 0.2, 0.7, &por);
+        w.pendular.max_saturation = getInRange(l, "pendularSaturation", 0.01, 1, &sat);
+    }
+
+    //- The pendular regime, for every particle material (libDEM's check
+    //  says why): beyond it the pairwise bridge model does not hold
+    void checkPendular(const dictionary& l, const demSetup& s)
+    {
+        const dem::WetConfig& w = s.config.wet;
+        const word basis(l.get<word>("basis"));
+        for (const demInjection& in : s.injections)
+        {
+            const dem::Material& m = s.materials[in.spec.material];
+            try
+            {
+                dem::bridge::check_pendular
+                (
+                    dem::bridge::WaterContent{w.waterContent, w.basis},
+                    m.density, w.liquidDensity, w.pendular
+                );
+            }
+            catch (const std::exception& e)
+            {
+                FatalIOErrorInFunction(l)
+                    << "Keyword waterContent = " << w.waterContent << " (basis "
+                    << basis << ") in " << l.name() << " is out of the model's"
+                    << " range for material " << m.name.c_str() << ": " << e.what()
+                    << nl << "The pendular limit is set by pendularPorosity and"
+                    << " pendularSaturation (defaults 0.4 and 0.3); raise it only"
+                    << " knowingly: beyond it the bridges merge (funicular regime)"
+                    << " and the pairwise bridge model no longer holds."
+                    << exit(FatalIOError);
+            }
+        }
+    }
+}
+
+
+Foam::wetDEM::demSetup Foam::wetDEM::readDemProperties
+(
+    const dictionary& dict,
+    const vector& g
+)
+{
+    checkKeywords
+    (
+        dict,
+        {
+            "materials", "pairs", "contactModel", "timeStep", "skin", "walls",
+            "outlets", "injections", "gates", "output", "threads", "maxOverlapRatio",
+            "liquid", "contactNetwork"
+        }
+    );
+
+    // in the order the original single function read them, so that the
+    // first of several mistakes reported stays the same
+    demSetup s;
+    s.config.gravity = toVec3(g);
+    readContactModel(dict.subDict("contactModel"), s.config);
+    readTimeStep(dict.subDict("timeStep"), s.config);
+    readSkinOverlapThreads(dict, s.config);
+    readMaterials(dict.subDict("materials"), s);
+    readPairs(dict.subDict("pairs"), s);
+    if (dict.found("walls"))
+    {
+        readWalls(dict.subDict("walls"), s);
+    }
+    s.outletPatches = dict.getOrDefault<wordList>("outlets", wordList());
+    if (dict.found("injections"))
+    {
+        for (const entry& e : dict.subDict("injections"))
+        {
+            s.injections.append(readInjection(e, s));
+        }
+    }
+    if (dict.found("gates"))
+    {
+        for (const entry& e : dict.subDict("gates"))
+        {
+            s.gates.append(readGate(e, s));
+        }
+    }
+    if (dict.found("output"))
+    {
+        readOutput(dict.subDict("output"), s);
+    }
+    if (dict.found("contactNetwork"))
+    {
+        readContactNetwork(dict.subDict("contactNetwork"), s.network);
+    }
+    // last: the pendular check needs the injections' materials
     readLiquid(dict, s);
     return s;
 }
@@ -793,70 +1066,13 @@ void Foam::wetDEM::readLiquid(const dictionary& dict, demSetup& s)
         }
     );
     dem::WetConfig& w = s.config.wet;
-    const word basis(l.get<word>("basis"));
-    if (basis == "volume")
-    {
-        w.basis = dem::bridge::WaterContentBasis::VolumePerSolidVolume;
-    }
-    else if (basis == "mass")
-    {
-        w.basis = dem::bridge::WaterContentBasis::MassPerSolidMass;
-    }
-    else
-    {
-        FatalIOErrorInFunction(l)
-            << "Keyword basis = " << basis << " in " << l.name() << " is not valid."
-            << " Valid choices are (volume mass): liquid volume per solid volume,"
-            << " or liquid mass per solid mass" << exit(FatalIOError);
-    }
-    const scalar rhoL = 1000, sigma = 0.072, eta = 1e-3, hmin = 1e-6, zero = 0;
-    const scalar por = 0.4, sat = 0.3, frac = 0.05;
+    w.basis = readWaterContentBasis(l);
     w.waterContent = getInRange(l, "waterContent", 0, 10);
-    w.liquidDensity = getInRange(l, "liquidDensity", 1, 1e5, &rhoL);
-    w.surfaceTension = getInRange(l, "surfaceTension", 0, 1, &sigma);
-    w.viscosity = getInRange(l, "viscosity", 0, 1e4, &eta);
-    w.contactAngle = getInRange(l, "contactAngle", 0, 89, &zero)*dem::pi/180;
-    w.capillary = l.getOrDefault<word>("capillary", "toroidal");
-    w.viscousNormal = l.getOrDefault<bool>("viscousNormal", true);
-    w.viscousTangential = l.getOrDefault<bool>("viscousTangential", true);
-    w.minGap = getInRange(l, "minGap", 1e-12, 1e-2, &hmin);
-    w.minFilmThickness = getInRange(l, "minFilmThickness", 0, 1e-2, &zero);
-    w.minFilmVolume = getInRange(l, "minFilmVolume", 0, 1, &zero);
-    w.filmTransfer = l.getOrDefault<word>("filmTransfer", "capFraction");
-    w.transferFraction = getInRange(l, "transferFraction", 1e-6, 0.5, &frac);
-    w.ruptureSplit = l.getOrDefault<word>("ruptureSplit", "asContributed");
-    w.wallBridges = l.getOrDefault<bool>("wallBridges", true);
-    w.lubrication = l.getOrDefault<word>("lubrication", "none");
-    w.muWet = getInRange(l, "muWet", 0, 10, &zero);
-    w.wetFrictionWithBridge = l.getOrDefault<bool>("wetFrictionWithBridge", false);
-    w.pendular.porosity = getInRange(l, "pendularPorosity", 0.2, 0.7, &por);
-    w.pendular.max_saturation = getInRange(l, "pendularSaturation", 0.01, 1, &sat);
-
-    // the pendular regime, for every particle material (libDEM's check says why)
-    for (const demInjection& in : s.injections)
-    {
-        const dem::Material& m = s.materials[in.spec.material];
-        try
-        {
-            dem::bridge::check_pendular
-            (
-                dem::bridge::WaterContent{w.waterContent, w.basis},
-                m.density, w.liquidDensity, w.pendular
-            );
-        }
-        catch (const std::exception& e)
-        {
-            FatalIOErrorInFunction(l)
-                << "Keyword waterContent = " << w.waterContent << " (basis "
-                << basis << ") in " << l.name() << " is out of the model's"
-                << " range for material " << m.name.c_str() << ": " << e.what()
-                << nl << "The pendular limit is set by pendularPorosity and"
-                << " pendularSaturation (defaults 0.4 and 0.3); raise it only"
-                << " knowingly: beyond it the bridges merge (funicular regime)"
-                << " and the pairwise bridge model no longer holds."
-                << exit(FatalIOError);
-        }
-    }
+    readBridgeForces(l, w);
+    readFilmTransfer(l, w);
+    readWetFriction(l, w);
+    readPendularLimit(l, w);
+    checkPendular(l, s);
 }
 
 
