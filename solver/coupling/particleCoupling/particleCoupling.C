@@ -286,27 +286,37 @@ void Foam::wetDEM::particleCoupling::mapWithKernel
 }
 
 
-void Foam::wetDEM::particleCoupling::update
-(
-    const volVectorField& U,
-    volScalarField& eps,
-    volScalarField& K,
-    volVectorField& Us
-)
+void Foam::wetDEM::particleCoupling::appendDividedWeights(label i, label c)
 {
     const dem::Particles& P = cloud_.system().particles();
-    const label N = P.size();
-    const scalarField& V = mesh_.V();
-
-    // --- locate, and the kernel weights of each particle
+    const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
+    // a sphere whose sub-points all lie inside its (convex) cell needs no
+    // sub-point search: every weight goes to c
+    if (insideDistance(x, c) >= stencilRadius_*P.radius[i])
     {
-    costSplit::scope timer(cost_, costSplit::locate);
+        cells_.push_back(c);
+        weights_.push_back(1);
+        return;
+    }
+    const scalar w = 1.0/stencil_.size();
+    for (const dem::Vec3& s : stencil_)
+    {
+        const dem::Vec3 y = P.x[i] + P.radius[i]*s;
+        const label cs = findCellNear(mesh_, point(y.x(), y.y(), y.z()), c);
+        cells_.push_back(cs >= 0 ? cs : c);  // outside: own cell
+        weights_.push_back(w);
+    }
+}
+
+
+void Foam::wetDEM::particleCoupling::kernelWeights()
+{
+    const label N = cloud_.system().particles().size();
     start_.assign(N + 1, 0);
     cells_.clear();
     weights_.clear();
     for (label i = 0; i < N; ++i)
     {
-        const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
         // the cloud has located every particle (a particle past an outlet,
         // leaving, no longer belongs to the flow: -1)
         const label c = cloud_.cell(i);
@@ -314,23 +324,7 @@ void Foam::wetDEM::particleCoupling::update
         {
             if (kernel_ == kernelType::divided)
             {
-                const scalar w = 1.0/stencil_.size();
-                // a sphere whose sub-points all lie inside its (convex)
-                // cell needs no sub-point search: every weight goes to c
-                if (insideDistance(x, c) >= stencilRadius_*P.radius[i])
-                {
-                    cells_.push_back(c);
-                    weights_.push_back(1);
-                    start_[i + 1] = cells_.size();
-                    continue;
-                }
-                for (const dem::Vec3& s : stencil_)
-                {
-                    const dem::Vec3 y = P.x[i] + P.radius[i]*s;
-                    const label cs = findCellNear(mesh_, point(y.x(), y.y(), y.z()), c);
-                    cells_.push_back(cs >= 0 ? cs : c);  // outside: own cell
-                    weights_.push_back(w);
-                }
+                appendDividedWeights(i, c);
             }
             else
             {
@@ -340,93 +334,103 @@ void Foam::wetDEM::particleCoupling::update
         }
         start_[i + 1] = cells_.size();
     }
-    if (cellPoint())
+}
+
+
+void Foam::wetDEM::particleCoupling::locateInTets()
+{
+    // the tet of the particle's own cell that holds its centre: the last
+    // one first, with cellPointWeight's test (barycentric coordinates >=
+    // -tol), else cellPointWeight's search of the cell
+    const dem::Particles& P = cloud_.system().particles();
+    const label N = P.size();
+    tet_.assign(N, tetWeight());
+    std::unordered_map<dem::GlobalId, tetIndices> tetOf;
+    tetOf.reserve(N);
+    const scalar tol = cellPointWeight::tol;
+    for (label i = 0; i < N; ++i)
     {
-        // the tet of the particle's own cell that holds its centre: the
-        // last one first, with cellPointWeight's test (barycentric
-        // coordinates >= -tol), else cellPointWeight's search of the cell
-        tet_.assign(N, tetWeight());
-        std::unordered_map<dem::GlobalId, tetIndices> tetOf;
-        tetOf.reserve(N);
-        const scalar tol = cellPointWeight::tol;
-        for (label i = 0; i < N; ++i)
+        const label c = cloud_.cell(i);
+        if (c < 0) continue;
+        const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
+        tetWeight& t = tet_[i];
+        t.cell = c;
+        const auto it = tetOf_.find(P.id[i]);
+        if (it != tetOf_.end() && it->second.cell() == c)
         {
-            const label c = cloud_.cell(i);
-            if (c < 0) continue;
-            const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
-            tetWeight& t = tet_[i];
-            t.cell = c;
-            const auto it = tetOf_.find(P.id[i]);
-            if (it != tetOf_.end() && it->second.cell() == c)
+            const scalar det =
+                it->second.tet(mesh_).pointToBarycentric(x, t.w);
+            if
+            (
+                mag(det/mesh_.cellVolumes()[c]) > tol
+             && t.w[0] + tol > 0 && t.w[1] + tol > 0
+             && t.w[2] + tol > 0 && t.w[3] + tol > 0
+            )
             {
-                const scalar det =
-                    it->second.tet(mesh_).pointToBarycentric(x, t.w);
-                if
-                (
-                    mag(det/mesh_.cellVolumes()[c]) > tol
-                 && t.w[0] + tol > 0 && t.w[1] + tol > 0
-                 && t.w[2] + tol > 0 && t.w[3] + tol > 0
-                )
-                {
-                    t.points = it->second.faceTriIs(mesh_);
-                    tetOf.emplace(P.id[i], it->second);
-                    continue;
-                }
-            }
-            const cellPointWeight cpw(mesh_, x, c);
-            t.w = cpw.weights();
-            t.points = cpw.faceVertices();
-            // the tet found: the one of the cell whose triangle cpw took
-            for (const tetIndices& ti : polyMeshTetDecomposition::cellTetIndices(mesh_, c))
-            {
-                if (ti.faceTriIs(mesh_) == t.points)
-                {
-                    tetOf.emplace(P.id[i], ti);
-                    break;
-                }
+                t.points = it->second.faceTriIs(mesh_);
+                tetOf.emplace(P.id[i], it->second);
+                continue;
             }
         }
-        tetOf_.swap(tetOf);
+        const cellPointWeight cpw(mesh_, x, c);
+        t.w = cpw.weights();
+        t.points = cpw.faceVertices();
+        // the tet found: the one of the cell whose triangle cpw took
+        for (const tetIndices& ti : polyMeshTetDecomposition::cellTetIndices(mesh_, c))
+        {
+            if (ti.faceTriIs(mesh_) == t.points)
+            {
+                tetOf.emplace(P.id[i], ti);
+                break;
+            }
+        }
     }
-    }
+    tetOf_.swap(tetOf);
+}
 
+
+void Foam::wetDEM::particleCoupling::checkParticlesFitCells() const
+{
     // the centre kernel puts a whole particle into one cell: one that alone
     // fills its cell beyond 1 - epsMin cannot be represented (eps floored,
     // the fluid continuity sees the whole particle jump between cells, and
     // the pressure force becomes unphysical: a 12 mm sphere in 8 mm cells
     // fell at twice free fall); the divided and smoothed kernels spread it
-    if (kernel_ == kernelType::centre)
+    const dem::Particles& P = cloud_.system().particles();
+    const scalarField& V = mesh_.V();
+    for (label i = 0; i < label(P.size()); ++i)
     {
-        for (label i = 0; i < N; ++i)
+        if (start_[i] == start_[i + 1]) continue;
+        const label c = cells_[start_[i]];
+        const scalar f = 4.0/3.0*dem::pi*std::pow(P.radius[i], 3)/V[c];
+        if (f > 1 - epsMin_)
         {
-            if (start_[i] == start_[i + 1]) continue;
-            const label c = cells_[start_[i]];
-            const scalar f = 4.0/3.0*dem::pi*std::pow(P.radius[i], 3)/V[c];
-            if (f > 1 - epsMin_)
-            {
-                FatalErrorInFunction
-                    << "Particle id " << P.id[i] << " (d = " << 2*P.radius[i]
-                    << " m) is larger than its cell " << c << ": alone it fills "
-                    << f << " of the cell volume " << V[c] << " m3, beyond 1 - epsMin = "
-                    << 1 - epsMin_ << ". The void-fraction kernel centre"
-                    << " (voidFraction in constant/couplingProperties) cannot"
-                    << " represent it; use voidFraction divided or smoothed, or"
-                    << " a mesh with cells larger than the particles. The"
-                    << " last written time holds the last good state."
-                    << exit(FatalError);
-            }
+            FatalErrorInFunction
+                << "Particle id " << P.id[i] << " (d = " << 2*P.radius[i]
+                << " m) is larger than its cell " << c << ": alone it fills "
+                << f << " of the cell volume " << V[c] << " m3, beyond 1 - epsMin = "
+                << 1 - epsMin_ << ". The void-fraction kernel centre"
+                << " (voidFraction in constant/couplingProperties) cannot"
+                << " represent it; use voidFraction divided or smoothed, or"
+                << " a mesh with cells larger than the particles. The"
+                << " last written time holds the last good state."
+                << exit(FatalError);
         }
     }
+}
 
-    // --- fluid fraction
-    auto t0 = costSplit::clock::now();
+
+void Foam::wetDEM::particleCoupling::voidFraction(volScalarField& eps)
+{
+    const dem::Particles& P = cloud_.system().particles();
+    const scalarField& V = mesh_.V();
     volScalarField solid
     (
         IOobject("solidFraction", mesh_.time().timeName(), mesh_),
         mesh_, dimensionedScalar(dimless, Zero), smoothPatchTypes(mesh_)
     );
     scalarField& phi = solid.primitiveFieldRef();
-    for (label i = 0; i < N; ++i)
+    for (label i = 0; i < label(P.size()); ++i)
     {
         const scalar Vp = 4.0/3.0*dem::pi*std::pow(P.radius[i], 3);
         for (label k = start_[i]; k < start_[i + 1]; ++k)
@@ -462,25 +466,27 @@ void Foam::wetDEM::particleCoupling::update
             << added/gSum(V) << " of the domain volume as fluid; "
             << flooredTotal_ << " cell-steps so far" << endl;
     }
+}
 
-    cost_.add(costSplit::eps, costSplit::seconds(t0));
 
-    // --- drag coefficients from the old flow at the particles
-    costSplit::scope dragTimer(cost_, costSplit::drag);
+void Foam::wetDEM::particleCoupling::dragCoefficients
+(
+    const volVectorField& U,
+    const volScalarField& eps
+)
+{
+    const dem::Particles& P = cloud_.system().particles();
+    const label N = P.size();
     volVectorField Uk("Ukernel", U);
     volScalarField ek("epskernel", eps);
     mapWithKernel(Uk, ek);
     beta_.assign(N, 0);
-    K.primitiveFieldRef() = 0;
-    vectorField KUs(mesh_.nCells(), Zero);
     const sampler<vector> UAt(*this, Uk);
     const sampler<scalar> epsAt(*this, ek);
     if (cellPoint())
     {
         epsAt_.assign(N, 1);
         dU_.assign(N, Zero);
-        dragCorrection_.setSize(mesh_.nCells());
-        dragCorrection_ = Zero;
     }
     for (label i = 0; i < N; ++i)
     {
@@ -503,6 +509,30 @@ void Foam::wetDEM::particleCoupling::update
             epsAt_[i] = ep;
             dU_[i] = Up - atParticle(i, Uk);
         }
+    }
+}
+
+
+void Foam::wetDEM::particleCoupling::exchangeFields
+(
+    volScalarField& K,
+    volVectorField& Us
+)
+{
+    const dem::Particles& P = cloud_.system().particles();
+    const scalarField& V = mesh_.V();
+    K.primitiveFieldRef() = 0;
+    vectorField KUs(mesh_.nCells(), Zero);
+    if (cellPoint())
+    {
+        dragCorrection_.setSize(mesh_.nCells());
+        dragCorrection_ = Zero;
+    }
+    // with the eps kernel's weights, so that the fluid loses what the
+    // particles gain
+    for (label i = 0; i < label(P.size()); ++i)
+    {
+        const vector u(P.v[i].x(), P.v[i].y(), P.v[i].z());
         for (label k = start_[i]; k < start_[i + 1]; ++k)
         {
             const label c = cells_[k];
@@ -523,8 +553,11 @@ void Foam::wetDEM::particleCoupling::update
     KUsField.primitiveFieldRef() = KUs;
     if (kernel_ == kernelType::smoothed)
     {
-        volScalarField Ks("Ksmooth", solid);
-        Ks.dimensions().reset(K.dimensions());
+        volScalarField Ks
+        (
+            IOobject("Ksmooth", mesh_.time().timeName(), mesh_),
+            mesh_, dimensionedScalar(K.dimensions(), Zero), smoothPatchTypes(mesh_)
+        );
         Ks.primitiveFieldRef() = K.primitiveField();
         smooth(Ks);
         K.primitiveFieldRef() = Ks.primitiveField();
@@ -536,6 +569,38 @@ void Foam::wetDEM::particleCoupling::update
     }
     K.correctBoundaryConditions();
     Us.correctBoundaryConditions();
+}
+
+
+void Foam::wetDEM::particleCoupling::update
+(
+    const volVectorField& U,
+    volScalarField& eps,
+    volScalarField& K,
+    volVectorField& Us
+)
+{
+    {
+        costSplit::scope timer(cost_, costSplit::locate);
+        kernelWeights();
+        if (cellPoint())
+        {
+            locateInTets();
+        }
+    }
+    if (kernel_ == kernelType::centre)
+    {
+        checkParticlesFitCells();
+    }
+
+    auto t0 = costSplit::clock::now();
+    voidFraction(eps);
+    cost_.add(costSplit::eps, costSplit::seconds(t0));
+
+    // the drag coefficients from the old flow at the particles
+    costSplit::scope dragTimer(cost_, costSplit::drag);
+    dragCoefficients(U, eps);
+    exchangeFields(K, Us);
     combineFluidForce();
 }
 
@@ -580,6 +645,138 @@ void Foam::wetDEM::particleCoupling::combineFluidForce()
 }
 
 
+Foam::tmp<Foam::volVectorField>
+Foam::wetDEM::particleCoupling::viscousStressDivergence
+(
+    const volVectorField& U
+) const
+{
+    // div(tau)/rho, tau/rho = nu (grad U + grad U^T - 2/3 div(U) I):
+    // nu laplacian(U) + div(nu dev2(grad(U)^T)), the fluid equation's
+    // viscous term without eps; the divergence of the second part as the
+    // surface integral of its linear face values (no scheme entry)
+    const scalar nu = mu_/rho_;
+    return nu*
+    (
+        fvc::laplacian(U)
+      + fvc::div(mesh_.Sf() & fvc::interpolate(dev2(T(fvc::grad(U)))))
+    );
+}
+
+
+Foam::tmp<Foam::volVectorField>
+Foam::wetDEM::particleCoupling::fluidAcceleration
+(
+    const volVectorField& U
+) const
+{
+    // DU/Dt = dU/dt + (U.grad)U, Euler in time
+    return (U - U.oldTime())/mesh_.time().deltaT() + (U & fvc::grad(U));
+}
+
+
+void Foam::wetDEM::particleCoupling::trackDragStability
+(
+    label i,
+    scalar betaEff,
+    scalar ep,
+    scalar deltaT
+)
+{
+    // the particle with the largest deltaT beta/m: the first to overshoot
+    const dem::Particles& P = cloud_.system().particles();
+    if (P.invMass[i] > 0 && betaEff*deltaT*P.invMass[i] > dragStab_.a)
+    {
+        dragStab_.a = betaEff*deltaT*P.invMass[i];
+        dragStab_.tau = 1/(betaEff*P.invMass[i]);
+        dragStab_.d = 2*P.radius[i];
+        dragStab_.eps = ep;
+        dragStab_.id = P.id[i];
+        dragStab_.cell = cells_[start_[i]];
+    }
+}
+
+
+Foam::vector Foam::wetDEM::particleCoupling::virtualMassForce
+(
+    label i,
+    const vector& DUDt,
+    std::unordered_map<dem::GlobalId, vector>& velocity
+)
+{
+    const dem::System& sys = cloud_.system();
+    const dem::Particles& P = sys.particles();
+    const vector u(P.v[i].x(), P.v[i].y(), P.v[i].z());
+    const scalar Vp = 4.0/3.0*dem::pi*std::pow(P.radius[i], 3);
+    // over the DEM time since the last call (the DEM sub-steps overshoot or
+    // fall short of the fluid step by a sub-step)
+    const auto it = lastVelocity_.find(P.id[i]);
+    const scalar dtDEM = sys.time() - lastDEMTime_;
+    const vector dudt = it == lastVelocity_.end() || dtDEM <= 0
+        ? vector::zero : (u - it->second)/dtDEM;
+    velocity[P.id[i]] = u;
+    const scalar mP = P.invMass[i] > 0 ? 1/P.invMass[i] : GREAT;
+    if (Cvm_*rho_*Vp/mP >= 0.5)
+    {
+        FatalErrorInFunction
+            << "virtualMass with Cvm = " << Cvm_ << " (constant/"
+            << "couplingProperties): particle id " << P.id[i]
+            << " has Cvm rho/rho_p = " << Cvm_*rho_*Vp/mP << " >= 0.5;"
+            << " the explicit virtual mass (one fluid step behind)"
+            << " converges too slowly or diverges for particles this"
+            << " light. Use a smaller Cvm or virtualMass off."
+            << exit(FatalError);
+    }
+    const vector Fvm = Cvm_*rho_*Vp*(DUDt - dudt);
+    // its reaction on the fluid, with the kernel's weights
+    const scalarField& V = mesh_.V();
+    for (label k = start_[i]; k < start_[i + 1]; ++k)
+    {
+        virtualMassReaction_[cells_[k]] -= weights_[k]*Fvm/V[cells_[k]];
+    }
+    return Fvm;
+}
+
+
+Foam::scalar Foam::wetDEM::particleCoupling::exchangeImbalance
+(
+    const volVectorField& U,
+    const volScalarField& K,
+    const volVectorField& Us,
+    const vector& dragOnParticles
+) const
+{
+    // momentum the fluid gave through the exchange term, Model A convention
+    vector fromFluid(Zero);
+    const scalarField& V = mesh_.V();
+    forAll(V, c)
+    {
+        fromFluid += V[c]*K[c]*(U[c] - Us[c]);
+    }
+    forAll(dragCorrection_, c)
+    {
+        fromFluid -= V[c]*dragCorrection_[c];
+    }
+    const scalar scale = max(mag(dragOnParticles), mag(fromFluid));
+    return scale > VSMALL ? mag(dragOnParticles - fromFluid)/scale : 0;
+}
+
+
+void Foam::wetDEM::particleCoupling::warnDragOvershoot(scalar deltaT)
+{
+    if (dragStab_.a > 1 && dragStab_.a <= 2 && !overshootWarned_)
+    {
+        overshootWarned_ = true;
+        WarningInFunction
+            << "The drag relaxation time m/beta = " << dragStab_.tau
+            << " s of particle id " << dragStab_.id << " is shorter than the"
+            << " fluid step deltaT = " << deltaT << " s: its slip velocity"
+            << " overshoots and oscillates (factor " << 1 - dragStab_.a
+            << " per step); it stops at 2 x (see below). Reported once." << endl;
+    }
+}
+
+
 void Foam::wetDEM::particleCoupling::setParticleForces
 (
     const volVectorField& U,
@@ -600,30 +797,16 @@ void Foam::wetDEM::particleCoupling::setParticleForces
     tmp<volVectorField> tDivTau, tDUDt;
     if (viscousStress_)
     {
-        // div(tau)/rho, tau/rho = nu (grad U + grad U^T - 2/3 div(U) I):
-        // nu laplacian(U) + div(nu dev2(grad(U)^T)), the fluid equation's
-        // viscous term without eps; the divergence of the second part as
-        // the surface integral of its linear face values (no scheme entry)
-        const scalar nu = mu_/rho_;
-        tDivTau = nu*
-        (
-            fvc::laplacian(U)
-          + fvc::div(mesh_.Sf() & fvc::interpolate(dev2(T(fvc::grad(U)))))
-        );
-    }
-    if (virtualMass_)
-    {
-        // DU/Dt = dU/dt + (U.grad)U, Euler in time
-        tDUDt = (U - U.oldTime())/mesh_.time().deltaT() + (U & fvc::grad(U));
-        virtualMassReaction_.setSize(mesh_.nCells());
-        virtualMassReaction_ = Zero;
+        tDivTau = viscousStressDivergence(U);
     }
     std::unordered_map<dem::GlobalId, vector> velocity;
     if (virtualMass_)
     {
+        tDUDt = fluidAcceleration(U);
+        virtualMassReaction_.setSize(mesh_.nCells());
+        virtualMassReaction_ = Zero;
         velocity.reserve(N);
     }
-    const scalarField& Vc = mesh_.V();
     volVectorField Uk("Ukernel", U);
     volScalarField ek("epskernel", eps);
     mapWithKernel(Uk, ek);
@@ -654,15 +837,7 @@ void Foam::wetDEM::particleCoupling::setParticleForces
         const scalar Vp = 4.0/3.0*dem::pi*std::pow(P.radius[i], 3);
         const scalar betaEff = modelA_ ? beta_[i] : beta_[i]/ep;
         vector F = betaEff*(Up - u);
-        if (P.invMass[i] > 0 && betaEff*deltaT*P.invMass[i] > dragStab_.a)
-        {
-            dragStab_.a = betaEff*deltaT*P.invMass[i];
-            dragStab_.tau = 1/(betaEff*P.invMass[i]);
-            dragStab_.d = 2*P.radius[i];
-            dragStab_.eps = ep;
-            dragStab_.id = P.id[i];
-            dragStab_.cell = cells_[start_[i]];
-        }
+        trackDragStability(i, betaEff, ep, deltaT);
         dragOnParticles += beta_[i]*(Up - u);
         if (modelA_ && pressureGradient_)
         {
@@ -678,32 +853,7 @@ void Foam::wetDEM::particleCoupling::setParticleForces
         }
         if (virtualMass_)
         {
-            // over the DEM time since the last call (the DEM sub-steps
-            // overshoot or fall short of the fluid step by a sub-step)
-            const auto it = lastVelocity_.find(P.id[i]);
-            const scalar dtDEM = sys.time() - lastDEMTime_;
-            const vector dudt = it == lastVelocity_.end() || dtDEM <= 0
-                ? vector::zero : (u - it->second)/dtDEM;
-            velocity[P.id[i]] = u;
-            const scalar mP = P.invMass[i] > 0 ? 1/P.invMass[i] : GREAT;
-            if (Cvm_*rho_*Vp/mP >= 0.5)
-            {
-                FatalErrorInFunction
-                    << "virtualMass with Cvm = " << Cvm_ << " (constant/"
-                    << "couplingProperties): particle id " << P.id[i]
-                    << " has Cvm rho/rho_p = " << Cvm_*rho_*Vp/mP << " >= 0.5;"
-                    << " the explicit virtual mass (one fluid step behind)"
-                    << " converges too slowly or diverges for particles this"
-                    << " light. Use a smaller Cvm or virtualMass off."
-                    << exit(FatalError);
-            }
-            const vector Fvm =
-                Cvm_*rho_*Vp*((*DUDtAt)(i) - dudt);
-            F += Fvm;
-            for (label k = start_[i]; k < start_[i + 1]; ++k)
-            {
-                virtualMassReaction_[cells_[k]] -= weights_[k]*Fvm/Vc[cells_[k]];
-            }
+            F += virtualMassForce(i, (*DUDtAt)(i), velocity);
         }
         sys.setExternalForce(i, dem::Vec3(F.x(), F.y(), F.z()));
     }
@@ -713,31 +863,8 @@ void Foam::wetDEM::particleCoupling::setParticleForces
         lastVelocity_.swap(velocity);
         lastDEMTime_ = sys.time();
     }
-
-    // momentum the fluid gave through the exchange term, Model A convention
-    vector fromFluid(Zero);
-    const scalarField& V = mesh_.V();
-    forAll(V, c)
-    {
-        fromFluid += V[c]*K[c]*(U[c] - Us[c]);
-    }
-    forAll(dragCorrection_, c)
-    {
-        fromFluid -= V[c]*dragCorrection_[c];
-    }
-    const scalar scale = max(mag(dragOnParticles), mag(fromFluid));
-    lastImbalance_ = scale > VSMALL ? mag(dragOnParticles - fromFluid)/scale : 0;
-
-    if (dragStab_.a > 1 && dragStab_.a <= 2 && !overshootWarned_)
-    {
-        overshootWarned_ = true;
-        WarningInFunction
-            << "The drag relaxation time m/beta = " << dragStab_.tau
-            << " s of particle id " << dragStab_.id << " is shorter than the"
-            << " fluid step deltaT = " << deltaT << " s: its slip velocity"
-            << " overshoots and oscillates (factor " << 1 - dragStab_.a
-            << " per step); it stops at 2 x (see below). Reported once." << endl;
-    }
+    lastImbalance_ = exchangeImbalance(U, K, Us, dragOnParticles);
+    warnDragOvershoot(deltaT);
 }
 
 

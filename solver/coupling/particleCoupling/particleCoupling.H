@@ -211,6 +211,54 @@ private:
     //- Cell fields as the particles see them (smoothed kernel: smoothed)
     void mapWithKernel(volVectorField& U, volScalarField& eps) const;
 
+    // The phases of update()
+
+        //- The divided kernel's cells and weights of particle i in cell c
+        void appendDividedWeights(label i, label c);
+        //- Each particle's cells and weights (start_, cells_, weights_)
+        void kernelWeights();
+        //- cellPoint: the tet of its cell that holds each particle (tet_)
+        void locateInTets();
+        //- The centre kernel: stop at a particle that alone fills its cell
+        //  beyond 1 - epsMin
+        void checkParticlesFitCells() const;
+        //- eps from the particles' volumes, floored at epsMin
+        void voidFraction(volScalarField& eps);
+        //- beta_ of each particle from the flow at it (cellPoint: also
+        //  epsAt_ and dU_)
+        void dragCoefficients(const volVectorField& U, const volScalarField& eps);
+        //- K and Us (cellPoint: dragCorrection_) from beta_, with the
+        //  kernel's weights
+        void exchangeFields(volScalarField& K, volVectorField& Us);
+
+    // The parts of setParticleForces()
+
+        //- div(tau)/rho of the fluid (viscousStress)
+        tmp<volVectorField> viscousStressDivergence(const volVectorField& U) const;
+        //- DU/Dt of the fluid (virtualMass)
+        tmp<volVectorField> fluidAcceleration(const volVectorField& U) const;
+        //- dragStab_: keep particle i if its drag is the stiffest so far
+        void trackDragStability(label i, scalar betaEff, scalar ep, scalar deltaT);
+        //- The virtual mass force on particle i (DUDt: the fluid's at it),
+        //  its reaction added to virtualMassReaction_ and its velocity to
+        //  velocity
+        vector virtualMassForce
+        (
+            label i,
+            const vector& DUDt,
+            std::unordered_map<dem::GlobalId, vector>& velocity
+        );
+        //- |drag on the particles - momentum the fluid gave|, relative
+        scalar exchangeImbalance
+        (
+            const volVectorField& U,
+            const volScalarField& K,
+            const volVectorField& Us,
+            const vector& dragOnParticles
+        ) const;
+        //- Warn once when the drag overshoots (1 < a <= 2)
+        void warnDragOvershoot(scalar deltaT);
+
     //- The cellPoint interpolate of a cell field (values f, point
     //  values fp) at particle i's centre
     template<class Type>
