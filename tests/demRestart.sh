@@ -8,13 +8,10 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 c="$work/case"
-cp -r "$top/tutorials/dryHopper" "$c"
+. "$top/tests/dryHopperCase.lib"
+dryHopperCase "$c" 800 0.3 0.1 || { echo "FAIL preparing the case (blockMesh)"; exit 1; }
 cd "$c" || exit 1
-rm -rf [1-9]* 0.* VTK postProcessing log.*
-"$top/bin/tankMesh.py" system/blockMeshDict 0.04 0.14 45 0.0125 0.01 0.005 > /dev/null
-blockMesh > log.blockMesh 2>&1 || { echo "FAIL blockMesh"; exit 1; }
-sed -i 's/count       20000;/count       800;/; s/openAt 0.5;/openAt 0.15;/' constant/demProperties
-sed -i 's/^endTime .*/endTime 0.3;/; s/^writeInterval .*/writeInterval 0.1;/' system/controlDict
+sed -i 's/openAt 0.5;/openAt 0.15;/' constant/demProperties
 fails=0
 wetDEMFoam > log.full 2>&1 || { echo "FAIL uninterrupted run"; tail log.full; exit 1; }
 cp 0.3/dem/state.bin "$work/state.full"

@@ -36,37 +36,14 @@ trap 'rm -rf "$work"' EXIT
 H=0.002 N=4 MU=0.002 RHO=1000 DP=4e-4 DT=1e-6
 
 base="$work/base"
-mkdir -p "$base/system" "$base/constant" "$base/0"
-cp "$top/tutorials/settlingSphere/system/"{fvSchemes,fvSolution} "$base/system/"
-cp "$top/tutorials/settlingSphere/constant/transportProperties" "$base/constant/"
-cat > "$base/system/controlDict" <<EOF
-FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
-application wetDEMFoam; startFrom startTime; startTime 0; stopAt endTime;
-endTime $(/usr/bin/python3 -c "print(5*$DT)"); deltaT $DT; writeControl timeStep; writeInterval 1;
-writeFormat ascii; writePrecision 16; timeFormat general; timePrecision 8;
-runTimeModifiable false; adjustTimeStep no;
-EOF
+. "$top/tests/boxCase.lib"
+boxCase "$base" "$(/usr/bin/python3 -c "print(5*$DT)")" $DT 16 8 || { echo "FAIL preparing the base case"; exit 1; }
 L=$(/usr/bin/python3 -c "print($N*$H)")
-cat > "$base/system/blockMeshDict" <<EOF
-FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
-vertices ((0 0 0) ($L 0 0) ($L $L 0) (0 $L 0) (0 0 $L) ($L 0 $L) ($L $L $L) (0 $L $L));
-blocks (hex (0 1 2 3 4 5 6 7) ($N $N $N) simpleGrading (1 1 1));
-boundary ( walls { type wall; faces ((0 3 2 1) (4 5 6 7) (0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); } );
-EOF
-cat > "$base/constant/g" <<'EOF'
-FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; location "constant"; object g; }
-dimensions [0 1 -2 0 0 0 0]; value (0 0 0);
-EOF
-cat > "$base/constant/couplingProperties" <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }
-fluid volumeAveraged; model A; epsMin 0.05;
-momentumExchange
-{
-    type particles; drag DiFelice; voidFraction centre;
+boxBlockMesh "$base" $L $L $L $N $N $N \
+    "boundary ( walls { type wall; faces ((0 3 2 1) (4 5 6 7) (0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); } );"
+boxCoupling "$base" "    type particles; drag DiFelice; voidFraction centre;
     interpolation cell;
-    pressureGradient off;
-}
-EOF
+    pressureGradient off;"
 # the field's gradients [1/s], the particle's target (cell (1 2 1), off its
 # centre by (0.30 -0.25 0.40) h/2) and velocity
 /usr/bin/python3 - "$base" $H $N $DP <<'EOF'

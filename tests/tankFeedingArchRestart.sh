@@ -14,12 +14,10 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 [ -n "$KEEP" ] || trap 'rm -rf "$work"' EXIT
 c="$work/case"
-cp -r "$top/tutorials/dryHopper" "$c"
+. "$top/tests/dryHopperCase.lib"
+dryHopperCase "$c" 1500 0.25 0.05 || { echo "FAIL preparing the case (blockMesh)"; exit 1; }
 cd "$c" || exit 1
-rm -rf [1-9]* 0.* VTK postProcessing log.*
-"$top/bin/tankMesh.py" system/blockMeshDict 0.04 0.14 45 0.0125 0.01 0.005 > /dev/null
-blockMesh > log.blockMesh 2>&1 || { echo "FAIL blockMesh"; exit 1; }
-sed -i 's/count       20000;/count       1500;/; s/openAt 0.5;/openAt 0.1;/' constant/demProperties
+sed -i 's/openAt 0.5;/openAt 0.1;/' constant/demProperties
 # the region and the disc as tankFeeding's Allrun writes them (d = 2 mm)
 cat >> constant/demProperties <<EOF
 contactNetwork
@@ -30,7 +28,6 @@ contactNetwork
     maxEvents   200;
 }
 EOF
-sed -i 's/^endTime .*/endTime 0.25;/; s/^writeInterval .*/writeInterval 0.05;/' system/controlDict
 tr=0.2    # the restart time
 wetDEMFoam > log.full 2>&1 || { echo "FAIL uninterrupted run"; tail log.full; exit 1; }
 net=postProcessing/contactNetwork/0

@@ -25,42 +25,18 @@ trap 'rm -rf "$work"' EXIT
 H=0.01 L=0.02 W=0.004 G=0.8 MU=0.002 RHO=1000 NX=4 NY=20
 
 base="$work/base"
-mkdir -p "$base/system" "$base/constant" "$base/0"
-cp "$top/tutorials/settlingSphere/system/"{fvSchemes,fvSolution} "$base/system/"
-cp "$top/tutorials/settlingSphere/constant/transportProperties" "$base/constant/"
-cat > "$base/system/controlDict" <<EOF
-FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
-application wetDEMFoam; startFrom startTime; startTime 0; stopAt endTime;
-endTime 0.002; deltaT 0.001; writeControl timeStep; writeInterval 1;
-writeFormat ascii; writePrecision 12; timeFormat general; timePrecision 6;
-runTimeModifiable false; adjustTimeStep no;
-EOF
-cat > "$base/system/blockMeshDict" <<EOF
-FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
-vertices ((0 0 0) ($L 0 0) ($L $H 0) (0 $H 0) (0 0 $W) ($L 0 $W) ($L $H $W) (0 $H $W));
-blocks (hex (0 1 2 3 4 5 6 7) ($NX $NY 1) simpleGrading (1 1 1));
-boundary
+. "$top/tests/boxCase.lib"
+boxCase "$base" 0.002 0.001 12 6 || { echo "FAIL preparing the base case"; exit 1; }
+boxBlockMesh "$base" $L $H $W $NX $NY 1 "boundary
 (
     inlet  { type patch; faces ((0 4 7 3)); }
     outlet { type patch; faces ((1 2 6 5)); }
     walls  { type wall;  faces ((0 1 5 4) (3 7 6 2)); }
     sides  { type symmetry; faces ((0 3 2 1) (4 5 6 7)); }
-);
-EOF
-cat > "$base/constant/g" <<'EOF'
-FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; location "constant"; object g; }
-dimensions [0 1 -2 0 0 0 0]; value (0 0 0);
-EOF
-cat > "$base/constant/couplingProperties" <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }
-fluid volumeAveraged; model A; epsMin 0.05;
-momentumExchange
-{
-    type particles; drag SchillerNaumann; voidFraction centre;
+);"
+boxCoupling "$base" "    type particles; drag SchillerNaumann; voidFraction centre;
     pressureGradient on;
-    viscousStress off;
-}
-EOF
+    viscousStress off;"
 # the sphere at the centre of cell (x 1, y 5) of 4 x 20: x = 7.5 mm, y = 2.75 mm
 /usr/bin/python3 - "$base" $H $L $G $MU $RHO $NX $NY <<'EOF'
 import sys
