@@ -13,6 +13,7 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$top/tests/dryHopperCase.lib"
+. "$top/tests/settlingSphereCase.lib"
 fails=0
 pass() { echo "PASS $*"; }
 fail() { echo "FAIL $*"; fails=$((fails + 1)); }
@@ -20,10 +21,9 @@ P=constant/demProperties
 
 # a parcel settling in water
 c="$work/sphere"
-mkdir -p "$c"
-cp -r "$top/tutorials/settlingSphere/"{0.orig,constant,system} "$c/"
+settlingSphereCase "$c" || fail "preparing the settling parcel's case"
 sed -i 's/        count       1;/        count       1;\n        coarseGraining { ratio 2; }/' "$c/$P"
-( cd "$c" && cp -r 0.orig 0 && blockMesh > log.blockMesh 2>&1 && wetDEMFoam > log.wetDEMFoam 2>&1 ) \
+( cd "$c" && wetDEMFoam > log.wetDEMFoam 2>&1 ) \
     || { fail "the settling parcel's run"; tail "$c/log.wetDEMFoam"; }
 "$top/tutorials/settlingSphere/validate" "$c" > "$work/sphere.validate" 2>&1
 err=$(grep -m1 'terminal velocity \[m/s\]' "$work/sphere.validate" | grep -oE 'error [0-9.]+ %' | grep -oE '[0-9.]+')

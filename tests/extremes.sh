@@ -19,12 +19,9 @@ C=system/controlDict
 PY=/usr/bin/python3
 
 # --- the bases -------------------------------------------------------------
+. "$top/tests/settlingSphereCase.lib"
 sphere="$work/sphere"
-cp -r "$top/tutorials/settlingSphere" "$sphere"
-rm -rf "$sphere/run" "$sphere"/log.*
-( cd "$sphere" && cp -r 0.orig 0 && blockMesh > log.blockMesh 2>&1 \
-  && sed -i 's/^endTime .*/endTime 0.05;/; s/^writeInterval .*/writeInterval 0.01;/' $C ) \
-    || { echo "FAIL preparing the settlingSphere base"; exit 1; }
+settlingSphereCase "$sphere" 0.05 0.01 || { echo "FAIL preparing the settlingSphere base"; exit 1; }
 hopper="$work/hopper"
 cp -r "$top/tutorials/wetHopper" "$hopper"
 rm -rf "$hopper/run" "$hopper"/log.*

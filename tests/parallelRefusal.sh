@@ -13,6 +13,7 @@ trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mpi="mpirun --oversubscribe -np 2"
 . "$top/tests/dryHopperCase.lib"
+. "$top/tests/settlingSphereCase.lib"
 fails=0
 decomposeDict() {  # case direction
     cat > "$1/system/decomposeParDict" <<DICT
@@ -45,9 +46,7 @@ done
 
 # coupled: settlingSphere (1 mm), split in x
 c="$work/settlingSphere"
-mkdir -p "$c"
-cp -r "$top/tutorials/settlingSphere/"{0.orig,constant,system} "$c/"
-( cd "$c" && cp -r 0.orig 0 && blockMesh > log.blockMesh 2>&1 ) || { echo "FAIL preparing settlingSphere"; exit 1; }
+settlingSphereCase "$c" || { echo "FAIL preparing settlingSphere"; exit 1; }
 decomposeDict "$c" "2 1 1"
 refuses "settlingSphere split (2 1 1)" "$c"
 

@@ -13,6 +13,7 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$top/tests/dryHopperCase.lib"
+. "$top/tests/settlingSphereCase.lib"
 base="$work/base"
 dryHopperCase "$base" 50 0.6 && sed -i 's/openAt 0.5;/openAt 0.1;/' "$base/constant/demProperties" \
     || { echo "FAIL preparing the base case"; exit 1; }
@@ -52,9 +53,7 @@ stops wallsAsPatches "$work/wallsAsPatches" \
     '[0-9]+ of 50 particles have left the mesh other than through an outlet'
 
 c="$work/coupledSphere"
-mkdir -p "$c"
-cp -r "$top/tutorials/settlingSphere/"{0.orig,constant,system} "$c/"
-( cd "$c" && cp -r 0.orig 0 && blockMesh > log.blockMesh 2>&1 ) || { echo "FAIL preparing settlingSphere"; exit 1; }
+settlingSphereCase "$c" || { echo "FAIL preparing settlingSphere"; exit 1; }
 stops coupledSphereThroughAPatch "$c" \
     "sed -i 's/type wall;/type patch;/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1 && sed -i 's/min (0.022 0.022 0.378); max (0.026 0.026 0.382);/min (0.022 0.022 0.002); max (0.026 0.026 0.006);/' $P && sed -i 's/^endTime .*/endTime 0.1;/' system/controlDict" yes \
     'particle id 0 at .* the nearest boundary patch is walls \(type patch' \

@@ -18,16 +18,15 @@ export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$top/tests/inputCheck.lib"    # check(); sets fails=0
+. "$top/tests/settlingSphereCase.lib"
 CP=constant/couplingProperties
 
 run() {  # run name couplingEdit
     local c="$work/$1"
-    cp -r "$top/tutorials/settlingSphere" "$c"
-    rm -rf "$c/run" "$c"/log.* "$c"/0
-    ( cd "$c" && cp -r 0.orig 0 \
-      && sed -i 's/^endTime .*/endTime 0.001;/; s/^deltaT .*/deltaT 0.0001;/; s/^writeInterval .*/writeInterval 0.0001;/' system/controlDict \
+    settlingSphereCase "$c" 0.001 0.0001 || return 1
+    ( cd "$c" && sed -i 's/^deltaT .*/deltaT 0.0001;/' system/controlDict \
       && sed -i 's/^output .*//' constant/demProperties && echo 'output { particleWriteEvery 1; }' >> constant/demProperties \
-      && eval "$2" && blockMesh > log.blockMesh 2>&1 && wetDEMFoam > log 2>&1 )
+      && eval "$2" && wetDEMFoam > log 2>&1 )
 }
 
 for vm in on off; do
@@ -68,9 +67,7 @@ done
 # --- input checks
 firstStep='^Time = '
 base="$work/base"
-cp -r "$top/tutorials/settlingSphere" "$base"
-rm -rf "$base/run" "$base"/log.* "$base/0"
-( cd "$base" && cp -r 0.orig 0 && blockMesh > log.blockMesh 2>&1 )
+settlingSphereCase "$base"
 check vmCoeffRange  "sed -i 's/^\( *\)pressureGradient on;.*/&\n\1virtualMass on; Cvm 1.5;/' $CP" 'Keyword Cvm = 1.5' 'couplingProperties'
 check vmCoeffUnused "sed -i 's/^\( *\)pressureGradient on;.*/&\n\1Cvm 0.5;/' $CP" 'couplingProperties' 'Cvm' 'virtualMass on'
 check vmKeyword  "sed -i 's/^\( *\)pressureGradient on;.*/&\n\1virtualMass yes;/' $CP" 'virtualMass = yes' 'Valid choices are \(on off\)'
