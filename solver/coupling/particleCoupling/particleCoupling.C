@@ -68,6 +68,99 @@ namespace
         f.primitiveFieldRef() = fs.primitiveField();
         f.correctBoundaryConditions();
     }
+
+    //- An on/off switch of momentumExchange (its optional forces)
+    bool readOnOff(const dictionary& dict, const word& key, const word& deflt)
+    {
+        const word v(dict.getOrDefault<word>(key, deflt));
+        if (v != "on" && v != "off")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Keyword " << key << " = " << v << " in " << dict.name()
+                << " is not valid. Valid choices are (on off)"
+                << exit(FatalIOError);
+        }
+        return v == "on";
+    }
+}
+
+
+void Foam::wetDEM::particleCoupling::readKernel(const dictionary& dict)
+{
+    const word k(dict.getOrDefault<word>("voidFraction", "centre"));
+    if (k == "centre") kernel_ = kernelType::centre;
+    else if (k == "divided") kernel_ = kernelType::divided;
+    else if (k == "smoothed") kernel_ = kernelType::smoothed;
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword voidFraction = " << k << " in " << dict.name()
+            << " is not valid. Valid kernels are (centre divided smoothed)"
+            << exit(FatalIOError);
+    }
+    if (kernel_ == kernelType::smoothed)
+    {
+        smoothLength_ = getInRange(dict, "smoothLength", 0.1, 100);
+    }
+}
+
+
+void Foam::wetDEM::particleCoupling::readInterpolation(const dictionary& dict)
+{
+    const word interp(dict.getOrDefault<word>("interpolation", "cell"));
+    if (interp == "cell") interpolation_ = interpolationType::cell;
+    else if (interp == "cellPoint") interpolation_ = interpolationType::cellPoint;
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword interpolation = " << interp << " in " << dict.name()
+            << " is not valid. Valid choices are (cell cellPoint)"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::wetDEM::particleCoupling::readOptionalForces(const dictionary& dict)
+{
+    pressureGradient_ = readOnOff(dict, "pressureGradient", "on");
+    viscousStress_ = readOnOff(dict, "viscousStress", "off");
+    virtualMass_ = readOnOff(dict, "virtualMass", "off");
+    if (viscousStress_ && !modelA_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword viscousStress = on in " << dict.name() << " needs"
+            << " model A (constant/couplingProperties): in Model B the drag"
+            << " stands for the whole fluid force but buoyancy"
+            << exit(FatalIOError);
+    }
+    if (virtualMass_)
+    {
+        const scalar half = 0.5;
+        Cvm_ = getInRange(dict, "Cvm", 0, 1, &half);
+    }
+    else if (dict.found("Cvm"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword Cvm in " << dict.name() << " is used only with"
+            << " virtualMass on" << exit(FatalIOError);
+    }
+}
+
+
+void Foam::wetDEM::particleCoupling::buildDividedStencil()
+{
+    // the 19 points of a cubic lattice of spacing 2/3 inside the unit
+    // sphere, each standing for 1/19 of the volume
+    for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+    for (int l = -1; l <= 1; ++l)
+    {
+        if (i*i + j*j + l*l <= 2)
+        {
+            stencil_.emplace_back(dem::Vec3(i, j, l)*(2.0/3.0));
+            stencilRadius_ = max(stencilRadius_, stencil_.back().norm());
+        }
+    }
 }
 
 
@@ -115,85 +208,15 @@ Foam::wetDEM::particleCoupling::particleCoupling
             << " is not valid. Valid drag laws are " << dragLawNames()
             << exit(FatalIOError);
     }
+    const dem::MaterialTable& mats = cloud_.system().materials();
+    for (int m = 0; m < mats.size(); ++m)
     {
-        dem::MaterialTable& mats = cloud_.system().materials();
-        for (int m = 0; m < mats.size(); ++m)
-        {
-            coarseGraining_.push_back(mats[m].coarseGraining);
-        }
+        coarseGraining_.push_back(mats[m].coarseGraining);
     }
-    const word k(dict.getOrDefault<word>("voidFraction", "centre"));
-    if (k == "centre") kernel_ = kernelType::centre;
-    else if (k == "divided") kernel_ = kernelType::divided;
-    else if (k == "smoothed") kernel_ = kernelType::smoothed;
-    else
-    {
-        FatalIOErrorInFunction(dict)
-            << "Keyword voidFraction = " << k << " in " << dict.name()
-            << " is not valid. Valid kernels are (centre divided smoothed)"
-            << exit(FatalIOError);
-    }
-    if (kernel_ == kernelType::smoothed)
-    {
-        smoothLength_ = getInRange(dict, "smoothLength", 0.1, 100);
-    }
-    const word interp(dict.getOrDefault<word>("interpolation", "cell"));
-    if (interp == "cell") interpolation_ = interpolationType::cell;
-    else if (interp == "cellPoint") interpolation_ = interpolationType::cellPoint;
-    else
-    {
-        FatalIOErrorInFunction(dict)
-            << "Keyword interpolation = " << interp << " in " << dict.name()
-            << " is not valid. Valid choices are (cell cellPoint)"
-            << exit(FatalIOError);
-    }
-    const auto onOff = [&dict](const word& key, const word& deflt)
-    {
-        const word v(dict.getOrDefault<word>(key, deflt));
-        if (v != "on" && v != "off")
-        {
-            FatalIOErrorInFunction(dict)
-                << "Keyword " << key << " = " << v << " in " << dict.name()
-                << " is not valid. Valid choices are (on off)"
-                << exit(FatalIOError);
-        }
-        return v == "on";
-    };
-    pressureGradient_ = onOff("pressureGradient", "on");
-    viscousStress_ = onOff("viscousStress", "off");
-    virtualMass_ = onOff("virtualMass", "off");
-    if (viscousStress_ && !modelA_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Keyword viscousStress = on in " << dict.name() << " needs"
-            << " model A (constant/couplingProperties): in Model B the drag"
-            << " stands for the whole fluid force but buoyancy"
-            << exit(FatalIOError);
-    }
-    if (virtualMass_)
-    {
-        const scalar half = 0.5;
-        Cvm_ = getInRange(dict, "Cvm", 0, 1, &half);
-    }
-    else if (dict.found("Cvm"))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Keyword Cvm in " << dict.name() << " is used only with"
-            << " virtualMass on" << exit(FatalIOError);
-    }
-
-    // divided kernel: the 19 points of a cubic lattice of spacing 2/3 inside
-    // the unit sphere, each standing for 1/19 of the volume
-    for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j)
-    for (int l = -1; l <= 1; ++l)
-    {
-        if (i*i + j*j + l*l <= 2)
-        {
-            stencil_.emplace_back(dem::Vec3(i, j, l)*(2.0/3.0));
-            stencilRadius_ = max(stencilRadius_, stencil_.back().norm());
-        }
-    }
+    readKernel(dict);
+    readInterpolation(dict);
+    readOptionalForces(dict);
+    buildDividedStencil();
 }
 
 

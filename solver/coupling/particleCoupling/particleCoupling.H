@@ -211,6 +211,16 @@ private:
     //- Cell fields as the particles see them (smoothed kernel: smoothed)
     void mapWithKernel(volVectorField& U, volScalarField& eps) const;
 
+    // The parts of the constructor
+
+        //- voidFraction (and smoothLength)
+        void readKernel(const dictionary& dict);
+        void readInterpolation(const dictionary& dict);
+        //- pressureGradient, viscousStress, virtualMass and Cvm
+        void readOptionalForces(const dictionary& dict);
+        //- The divided kernel's sub-points (stencil_, stencilRadius_)
+        void buildDividedStencil();
+
     // The phases of update()
 
         //- The divided kernel's cells and weights of particle i in cell c
