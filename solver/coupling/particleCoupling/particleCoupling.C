@@ -88,8 +88,6 @@ Foam::wetDEM::particleCoupling::particleCoupling
     kernel_(kernelType::centre),
     smoothLength_(0),
     interpolation_(interpolationType::cell),
-    dragName_(dict.getOrDefault<word>("drag", "DiFelice")),
-    drag_(selectDragLaw(dragName_)),
     pressureGradient_(true),
     viscousStress_(false),
     virtualMass_(false),
@@ -108,13 +106,7 @@ Foam::wetDEM::particleCoupling::particleCoupling
             "viscousStress", "virtualMass", "Cvm"
         }
     );
-    if (!drag_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Keyword drag = " << dragName_ << " in " << dict.name()
-            << " is not valid. Valid drag laws are " << dragLawNames()
-            << exit(FatalIOError);
-    }
+    drag_ = dragLaw::New(dict);
     {
         dem::MaterialTable& mats = cloud_.system().materials();
         for (int m = 0; m < mats.size(); ++m)
@@ -481,6 +473,7 @@ void Foam::wetDEM::particleCoupling::dragCoefficients
     volScalarField ek("epskernel", eps);
     mapWithKernel(Uk, ek);
     beta_.assign(N, 0);
+    const dragLaw& drag = drag_();
     const sampler<vector> UAt(*this, Uk);
     const sampler<scalar> epsAt(*this, ek);
     if (cellPoint())
@@ -503,7 +496,7 @@ void Foam::wetDEM::particleCoupling::dragCoefficients
         // CFDEMcoupling-PFM's drag scale); the pressure-gradient, viscous
         // stress and virtual-mass forces act on the parcel's volume as they are
         const scalar l = coarseGraining_[P.material[i]];
-        beta_[i] = l*l*l*drag_(2*P.radius[i]/l, ep, mag(Up - u), rho_, mu_);
+        beta_[i] = l*l*l*drag.beta(2*P.radius[i]/l, ep, mag(Up - u), rho_, mu_);
         if (cellPoint())
         {
             epsAt_[i] = ep;
@@ -880,7 +873,7 @@ std::string Foam::wetDEM::particleCoupling::dragInstability() const
     m   << "The explicit drag is unstable at t = " << mesh_.time().value()
         << " s: particle id " << dragStab_.id << " (d = " << dragStab_.d
         << " m, in cell " << dragStab_.cell << ", eps " << dragStab_.eps
-        << ", drag " << dragName_ << ") has the drag relaxation time m/beta = "
+        << ", drag " << drag_->type() << ") has the drag relaxation time m/beta = "
         << dragStab_.tau << " s, shorter than half the fluid step deltaT = "
         << deltaT << " s (system/controlDict). The drag, held over a fluid"
         << " step, would multiply its slip velocity by 1 - deltaT beta/m = "
@@ -900,7 +893,7 @@ void Foam::wetDEM::particleCoupling::report(Ostream& os, scalar deltaT) const
         dmin = min(dmin, 2*P.radius[i]);
         rhoP = max(rhoP, P.mass[i]/(4.0/3.0*dem::pi*std::pow(P.radius[i], 3)));
     }
-    os  << "particle coupling: drag " << dragName_ << ", void fraction "
+    os  << "particle coupling: drag " << drag_->type() << ", void fraction "
         << (kernel_ == kernelType::centre ? "centre"
           : kernel_ == kernelType::divided ? "divided" : "smoothed");
     if (kernel_ == kernelType::smoothed)

@@ -104,7 +104,7 @@ Usage
 #include "volFields.H"
 #include "demCloud.H"
 #include "findCellNear.H"
-#include "dragLaws.H"
+#include "dragLaw.H"
 #include "costSplit.H"
 #include "cellPointWeight.H"
 #include "tetIndices.H"
@@ -133,8 +133,7 @@ private:
     kernelType kernel_;
     scalar smoothLength_;
     interpolationType interpolation_;
-    word dragName_;
-    dragLaw drag_;
+    autoPtr<dragLaw> drag_;
     bool pressureGradient_;
     bool viscousStress_;
     bool virtualMass_;

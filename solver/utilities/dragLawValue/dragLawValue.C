@@ -7,7 +7,7 @@ Application
 Description
     Prints the drag coefficient beta [kg/s] (F = beta (U - u_p), Model A)
     of one of the coupling's drag laws (solver/coupling/particleCoupling/
-    dragLaws.H) for one sphere, so that tests can check each law against
+    dragLaws/, selected as the solver selects them) for one sphere, so that tests can check each law against
     its published formula (tests/dragLaws.sh).
 
 Usage
@@ -19,7 +19,7 @@ Usage
 
 #include "argList.H"
 #include "IOstreams.H"
-#include "dragLaws.H"
+#include "dragLaw.H"
 
 #include <cstdio>
 
@@ -48,13 +48,13 @@ int main(int argc, char *argv[])
         }
     }
     const word law(args.get<word>("law"));
-    const wetDEM::dragLaw f = wetDEM::selectDragLaw(law);
-    if (!f)
+    if (!wetDEM::dragLaw::names().found(law))
     {
         FatalErrorInFunction
             << "-law " << law << " is not valid. Valid drag laws are "
-            << wetDEM::dragLawNames() << exit(FatalError);
+            << wetDEM::dragLaw::names() << exit(FatalError);
     }
+    const autoPtr<wetDEM::dragLaw> f(wetDEM::dragLaw::New(law));
     const scalar d = args.get<scalar>("d");
     const scalar eps = args.get<scalar>("eps");
     const scalar ur = args.get<scalar>("ur");
@@ -66,6 +66,6 @@ int main(int argc, char *argv[])
             << "out of range: need d > 0, 0 < eps <= 1, ur >= 0, rho > 0, mu > 0"
             << exit(FatalError);
     }
-    std::printf("beta %.17g\n", f(d, eps, ur, rho, mu));
+    std::printf("beta %.17g\n", f->beta(d, eps, ur, rho, mu));
     return 0;
 }
