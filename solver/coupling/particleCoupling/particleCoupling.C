@@ -1,7 +1,6 @@
 #include "particleCoupling.H"
 #include "fvm.H"
 #include "fvc.H"
-#include "zeroGradientFvPatchFields.H"
 #include "demPropertiesReader.H"
 #include "volPointInterpolation.H"
 #include "polyMeshTetDecomposition.H"
@@ -9,67 +8,6 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
-
-namespace
-{
-    using namespace Foam;
-
-    // Patch types for a smoothing field: zero gradient, constraints kept
-    wordList smoothPatchTypes(const fvMesh& mesh)
-    {
-        wordList types(mesh.boundary().size());
-        forAll(types, patchi)
-        {
-            const word& t = mesh.boundaryMesh()[patchi].type();
-            types[patchi] = polyPatch::constraintType(t)
-                ? t : zeroGradientFvPatchScalarField::typeName;
-        }
-        return types;
-    }
-
-    dictionary smoothSolverDict()
-    {
-        dictionary d;
-        d.add("solver", "PCG");
-        d.add("preconditioner", "DIC");
-        d.add("tolerance", 1e-14);
-        d.add("relTol", 0.0);
-        d.add("maxIter", 1000);
-        return d;
-    }
-
-    template<class Type>
-    void smoothField
-    (
-        GeometricField<Type, fvPatchField, volMesh>& f,
-        scalar L
-    )
-    {
-        typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
-        const fvMesh& mesh = f.mesh();
-        fieldType f0
-        (
-            IOobject(f.name() + "Unsmoothed", mesh.time().timeName(), mesh),
-            mesh,
-            dimensioned<Type>(f.dimensions(), Zero),
-            smoothPatchTypes(mesh)
-        );
-        f0.primitiveFieldRef() = f.primitiveField();
-        f0.correctBoundaryConditions();
-        fieldType fs("smooth" + f.name(), f0);
-        fvMatrix<Type> eq
-        (
-            fvm::Sp(dimensionedScalar("one", dimless, 1.0), fs)
-          - fvm::laplacian(dimensionedScalar("L2", dimArea, L*L), fs)
-         ==
-            f0
-        );
-        eq.solve(smoothSolverDict());
-        f.primitiveFieldRef() = fs.primitiveField();
-        f.correctBoundaryConditions();
-    }
-}
-
 
 Foam::wetDEM::particleCoupling::particleCoupling
 (
@@ -85,8 +23,6 @@ Foam::wetDEM::particleCoupling::particleCoupling
     mesh_(mesh),
     cloud_(cloud),
     dict_(dict),
-    kernel_(kernelType::centre),
-    smoothLength_(0),
     interpolation_(interpolationType::cell),
     pressureGradient_(true),
     viscousStress_(false),
@@ -114,21 +50,7 @@ Foam::wetDEM::particleCoupling::particleCoupling
             coarseGraining_.push_back(mats[m].coarseGraining);
         }
     }
-    const word k(dict.getOrDefault<word>("voidFraction", "centre"));
-    if (k == "centre") kernel_ = kernelType::centre;
-    else if (k == "divided") kernel_ = kernelType::divided;
-    else if (k == "smoothed") kernel_ = kernelType::smoothed;
-    else
-    {
-        FatalIOErrorInFunction(dict)
-            << "Keyword voidFraction = " << k << " in " << dict.name()
-            << " is not valid. Valid kernels are (centre divided smoothed)"
-            << exit(FatalIOError);
-    }
-    if (kernel_ == kernelType::smoothed)
-    {
-        smoothLength_ = getInRange(dict, "smoothLength", 0.1, 100);
-    }
+    kernel_ = voidFractionKernel::New(dict, mesh_, cloud_);
     const word interp(dict.getOrDefault<word>("interpolation", "cell"));
     if (interp == "cell") interpolation_ = interpolationType::cell;
     else if (interp == "cellPoint") interpolation_ = interpolationType::cellPoint;
@@ -173,19 +95,6 @@ Foam::wetDEM::particleCoupling::particleCoupling
             << "Keyword Cvm in " << dict.name() << " is used only with"
             << " virtualMass on" << exit(FatalIOError);
     }
-
-    // divided kernel: the 19 points of a cubic lattice of spacing 2/3 inside
-    // the unit sphere, each standing for 1/19 of the volume
-    for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j)
-    for (int l = -1; l <= 1; ++l)
-    {
-        if (i*i + j*j + l*l <= 2)
-        {
-            stencil_.emplace_back(dem::Vec3(i, j, l)*(2.0/3.0));
-            stencilRadius_ = max(stencilRadius_, stencil_.back().norm());
-        }
-    }
 }
 
 
@@ -216,88 +125,17 @@ Type Foam::wetDEM::particleCoupling::sampler<Type>::operator()(label i) const
 }
 
 
-Foam::scalar Foam::wetDEM::particleCoupling::insideDistance
-(
-    const point& x,
-    label c
-) const
-{
-    // the smallest distance from x to the planes of the cell's faces,
-    // positive inside (face area vectors point out of the owner)
-    const vectorField& Sf = mesh_.faceAreas();
-    const vectorField& Cf = mesh_.faceCentres();
-    const labelList& own = mesh_.faceOwner();
-    scalar d = GREAT;
-    for (const label f : mesh_.cells()[c])
-    {
-        const scalar s = ((Cf[f] - x) & Sf[f])/mag(Sf[f]);
-        d = min(d, own[f] == c ? s : -s);
-    }
-    return d;
-}
-
-
-Foam::scalar Foam::wetDEM::particleCoupling::meanDiameter() const
-{
-    const auto& r = cloud_.system().particles().radius;
-    if (r.empty())
-    {
-        return 0;
-    }
-    scalar s = 0;
-    for (const double ri : r) s += 2*ri;
-    return s/r.size();
-}
-
-
-void Foam::wetDEM::particleCoupling::smooth(volScalarField& f) const
-{
-    smoothField(f, smoothLength_*meanDiameter());
-}
-
-
-void Foam::wetDEM::particleCoupling::smooth(volVectorField& f) const
-{
-    smoothField(f, smoothLength_*meanDiameter());
-}
-
-
 void Foam::wetDEM::particleCoupling::mapWithKernel
 (
     volVectorField& U,
     volScalarField& eps
 ) const
 {
-    // the smoothed kernel maps cell fields to particles through the same
-    // (self-adjoint) diffusion that spreads the particles over the cells
-    if (kernel_ == kernelType::smoothed)
-    {
-        smooth(U);
-        smooth(eps);
-    }
-}
-
-
-void Foam::wetDEM::particleCoupling::appendDividedWeights(label i, label c)
-{
-    const dem::Particles& P = cloud_.system().particles();
-    const point x(P.x[i].x(), P.x[i].y(), P.x[i].z());
-    // a sphere whose sub-points all lie inside its (convex) cell needs no
-    // sub-point search: every weight goes to c
-    if (insideDistance(x, c) >= stencilRadius_*P.radius[i])
-    {
-        cells_.push_back(c);
-        weights_.push_back(1);
-        return;
-    }
-    const scalar w = 1.0/stencil_.size();
-    for (const dem::Vec3& s : stencil_)
-    {
-        const dem::Vec3 y = P.x[i] + P.radius[i]*s;
-        const label cs = findCellNear(mesh_, point(y.x(), y.y(), y.z()), c);
-        cells_.push_back(cs >= 0 ? cs : c);  // outside: own cell
-        weights_.push_back(w);
-    }
+    // the kernel maps cell fields to particles through the same smoothing
+    // that spreads the particles over the cells (smoothed: a self-adjoint
+    // diffusion; the others leave the fields)
+    kernel_->smooth(U);
+    kernel_->smooth(eps);
 }
 
 
@@ -314,15 +152,7 @@ void Foam::wetDEM::particleCoupling::kernelWeights()
         const label c = cloud_.cell(i);
         if (c >= 0)
         {
-            if (kernel_ == kernelType::divided)
-            {
-                appendDividedWeights(i, c);
-            }
-            else
-            {
-                cells_.push_back(c);
-                weights_.push_back(1);
-            }
+            kernel_->appendWeights(i, c, cells_, weights_);
         }
         start_[i + 1] = cells_.size();
     }
@@ -419,7 +249,8 @@ void Foam::wetDEM::particleCoupling::voidFraction(volScalarField& eps)
     volScalarField solid
     (
         IOobject("solidFraction", mesh_.time().timeName(), mesh_),
-        mesh_, dimensionedScalar(dimless, Zero), smoothPatchTypes(mesh_)
+        mesh_, dimensionedScalar(dimless, Zero),
+        voidFractionKernel::smoothPatchTypes(mesh_)
     );
     scalarField& phi = solid.primitiveFieldRef();
     for (label i = 0; i < label(P.size()); ++i)
@@ -430,10 +261,7 @@ void Foam::wetDEM::particleCoupling::voidFraction(volScalarField& eps)
             phi[cells_[k]] += Vp*weights_[k]/V[cells_[k]];
         }
     }
-    if (kernel_ == kernelType::smoothed)
-    {
-        smooth(solid);
-    }
+    kernel_->smooth(solid);
     floored_ = 0;
     scalar added = 0;   // fluid volume the floor adds [m3]
     scalarField& e = eps.primitiveFieldRef();
@@ -541,20 +369,21 @@ void Foam::wetDEM::particleCoupling::exchangeFields
     (
         IOobject("KUs", mesh_.time().timeName(), mesh_),
         mesh_, dimensionedVector(K.dimensions()*dimVelocity, Zero),
-        smoothPatchTypes(mesh_)
+        voidFractionKernel::smoothPatchTypes(mesh_)
     );
     KUsField.primitiveFieldRef() = KUs;
-    if (kernel_ == kernelType::smoothed)
+    if (kernel_->smooths())
     {
         volScalarField Ks
         (
             IOobject("Ksmooth", mesh_.time().timeName(), mesh_),
-            mesh_, dimensionedScalar(K.dimensions(), Zero), smoothPatchTypes(mesh_)
+            mesh_, dimensionedScalar(K.dimensions(), Zero),
+            voidFractionKernel::smoothPatchTypes(mesh_)
         );
         Ks.primitiveFieldRef() = K.primitiveField();
-        smooth(Ks);
+        kernel_->smooth(Ks);
         K.primitiveFieldRef() = Ks.primitiveField();
-        smooth(KUsField);
+        kernel_->smooth(KUsField);
     }
     forAll(K, c)
     {
@@ -581,7 +410,7 @@ void Foam::wetDEM::particleCoupling::update
             locateInTets();
         }
     }
-    if (kernel_ == kernelType::centre)
+    if (kernel_->wholeInOneCell())
     {
         checkParticlesFitCells();
     }
@@ -893,13 +722,8 @@ void Foam::wetDEM::particleCoupling::report(Ostream& os, scalar deltaT) const
         dmin = min(dmin, 2*P.radius[i]);
         rhoP = max(rhoP, P.mass[i]/(4.0/3.0*dem::pi*std::pow(P.radius[i], 3)));
     }
-    os  << "particle coupling: drag " << drag_->type() << ", void fraction "
-        << (kernel_ == kernelType::centre ? "centre"
-          : kernel_ == kernelType::divided ? "divided" : "smoothed");
-    if (kernel_ == kernelType::smoothed)
-    {
-        os  << " (length " << smoothLength_ << " diameters)";
-    }
+    os  << "particle coupling: drag " << drag_->type() << ", void fraction ";
+    kernel_->describe(os);
     os  << ", fluid at the particle " << (cellPoint() ? "cellPoint" : "cell");
     os  << ", pressure gradient force " << (pressureGradient_ ? "on" : "off")
         << ", viscous stress force " << (viscousStress_ ? "on" : "off")

@@ -70,7 +70,7 @@ Description
     added; in Model B the fluid force is drag only, and buoyancy -rho V g is
     added explicitly (Zhou et al. 2010).
 
-    Kernels
+    Kernels (voidFractionKernels/, run-time selected by voidFraction)
         centre      the whole volume of a particle in the cell of its centre
         divided     19 sub-points of equal volume per sphere, each in its cell
         smoothed    centre, then one implicit diffusion step of length
@@ -103,8 +103,8 @@ Usage
 
 #include "volFields.H"
 #include "demCloud.H"
-#include "findCellNear.H"
 #include "dragLaw.H"
+#include "voidFractionKernel.H"
 #include "costSplit.H"
 #include "cellPointWeight.H"
 #include "tetIndices.H"
@@ -122,7 +122,6 @@ class particleCoupling
 {
 public:
 
-    enum class kernelType { centre, divided, smoothed };
     enum class interpolationType { cell, cellPoint };
 
 private:
@@ -130,8 +129,7 @@ private:
     const fvMesh& mesh_;
     demCloud& cloud_;
     const dictionary& dict_;
-    kernelType kernel_;
-    scalar smoothLength_;
+    autoPtr<voidFractionKernel> kernel_;
     interpolationType interpolation_;
     autoPtr<dragLaw> drag_;
     bool pressureGradient_;
@@ -174,11 +172,6 @@ private:
     //  neither virtualMass nor cellPoint is on)
     vectorField fluidForce_;
 
-    //- Unit-sphere sub-points of the divided kernel
-    std::vector<dem::Vec3> stencil_;
-    //- Largest distance of a sub-point from the centre, in radii
-    scalar stencilRadius_ = 0;
-
     label floored_ = 0, flooredTotal_ = 0;
 
     //- Each material's coarse graining ratio l (1: particles; see the drag)
@@ -199,27 +192,20 @@ private:
     //  and fluid)
     costSplit cost_;
 
-    //- Smallest distance from x to the face planes of cell c (inside > 0)
-    scalar insideDistance(const point& x, label c) const;
     //- fluidForce_ from the virtual mass reaction and the drag correction
     void combineFluidForce();
-    void smooth(volScalarField& f) const;
-    void smooth(volVectorField& f) const;
-    scalar meanDiameter() const;
 
     //- Cell fields as the particles see them (smoothed kernel: smoothed)
     void mapWithKernel(volVectorField& U, volScalarField& eps) const;
 
     // The phases of update()
 
-        //- The divided kernel's cells and weights of particle i in cell c
-        void appendDividedWeights(label i, label c);
         //- Each particle's cells and weights (start_, cells_, weights_)
         void kernelWeights();
         //- cellPoint: the tet of its cell that holds each particle (tet_)
         void locateInTets();
-        //- The centre kernel: stop at a particle that alone fills its cell
-        //  beyond 1 - epsMin
+        //- A kernel that puts a particle whole into one cell (centre):
+        //  stop at a particle that alone fills its cell beyond 1 - epsMin
         void checkParticlesFitCells() const;
         //- eps from the particles' volumes, floored at epsMin
         void voidFraction(volScalarField& eps);
