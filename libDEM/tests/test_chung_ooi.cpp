@@ -45,6 +45,9 @@ TEST(ChungOoi, Test1_NormalImpactOfTwoSpheres) {
     const auto r = runImpact(sys, 0, 100000);
     std::printf("test 1: delta_max %.2f um (ref 274.1), F_max %.4f kN (ref 10.70), t_c %.2f us (ref 40.3)\n",
                 r.deltaMax * 1e6, r.forceMax * 1e-3, r.contactTime * 1e6);
+    std::printf("Chung & Ooi test 1: max overlap %.5g um (274.1), max force %.5g kN (10.70), contact time "
+                "%.5g us (40.3), rebound %.6g / %.6g m/s (-10 / +10)\n",
+                r.deltaMax * 1e6, r.forceMax * 1e-3, r.contactTime * 1e6, r.v1.x(), r.v2.x());
     EXPECT_NEAR(r.deltaMax, 274.1e-6, 0.01 * 274.1e-6);
     EXPECT_NEAR(r.forceMax, 10.70e3, 0.01 * 10.70e3);
     EXPECT_NEAR(r.contactTime, 40.3e-6, 0.01 * 40.3e-6);
@@ -68,6 +71,9 @@ TEST(ChungOoi, Test2_NormalImpactOnRigidPlane) {
     sys.addParticle(Vec3(0, 0, R + 1e-7), R, al, Vec3(0, 0, -0.2));
     const auto r = runImpact(sys, 0.0, 100000);
     std::printf("test 2: delta_max %.3f um (ref 49.7), F_max %.4f kN (ref 11.37), t_c %.1f us (ref 731)\n",
+                r.deltaMax * 1e6, r.forceMax * 1e-3, r.contactTime * 1e6);
+    std::printf("Chung & Ooi test 2: max overlap %.5g um (49.7), max force %.5g kN (11.37), contact time "
+                "%.5g us (731)\n",
                 r.deltaMax * 1e6, r.forceMax * 1e-3, r.contactTime * 1e6);
     EXPECT_NEAR(r.deltaMax, 49.7e-6, 0.01 * 49.7e-6);
     EXPECT_NEAR(r.forceMax, 11.37e3, 0.01 * 11.37e3);
